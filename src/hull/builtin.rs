@@ -1,0 +1,179 @@
+//! The built-in hulls shipped in `hulls/` (embedded in the binary and the wasm module), the
+//! generators that make their files reproducibly, and the loader that turns a scenario's
+//! `hull` string (built-in name, file path contents) into a [`Hull`].
+//! Depends on: `hull::sections`, `hull::stl`, `hull::gdf`, `hull::check`.
+
+use super::{check_mesh, gdf, stl, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG};
+use crate::{Error, Result};
+
+const DTMB5415_JSON: &str = include_str!("../../hulls/dtmb5415.hull.json");
+const BOX_BARGE_JSON: &str = include_str!("../../hulls/box_barge.hull.json");
+const WIGLEY_JSON: &str = include_str!("../../hulls/wigley.hull.json");
+
+/// Names of the built-in hulls.
+pub fn builtin_names() -> &'static [&'static str] {
+    &["dtmb5415", "box_barge", "wigley"]
+}
+
+/// The hull file of a built-in hull, if `name` is one.
+pub fn builtin_file(name: &str) -> Option<HullFile> {
+    let text = match name {
+        "dtmb5415" => DTMB5415_JSON,
+        "box_barge" => BOX_BARGE_JSON,
+        "wigley" => WIGLEY_JSON,
+        _ => return None,
+    };
+    Some(HullFile::from_json(name, text).expect("built-in hull files are valid (tested)"))
+}
+
+/// A built-in hull at the given panel density.
+pub fn builtin_hull(name: &str, density: MeshDensity) -> Result<Hull> {
+    match builtin_file(name) {
+        Some(f) => f.to_hull(density),
+        None => Err(Error::UnknownHull(
+            name.to_string(),
+            builtin_names().join(", "),
+        )),
+    }
+}
+
+/// Load a hull from a scenario's `hull` value: a built-in name, or the contents of a hull
+/// file (`name` is its file name, used for messages and to tell the format by extension:
+/// `.stl`, `.gdf`, `.json`; without a known extension the contents decide).
+pub fn load_hull(name: &str, contents: &[u8], density: MeshDensity) -> Result<Hull> {
+    let lower = name.to_ascii_lowercase();
+    let text = std::str::from_utf8(contents).ok();
+    let starts = |p: &str| {
+        text.map(|t| t.trim_start().starts_with(p))
+            .unwrap_or(false)
+    };
+    if lower.ends_with(".json") || starts("{") {
+        let t = text.ok_or_else(|| Error::HullFormat {
+            name: name.to_string(),
+            reason: "not UTF-8 text".into(),
+        })?;
+        return HullFile::from_json(name, t)?.to_hull(density);
+    }
+    let (mut mesh, kind) = if lower.ends_with(".stl") || starts("solid") || text.is_none() {
+        (stl::read_stl(name, contents)?, "STL")
+    } else if lower.ends_with(".gdf") || text.is_some() {
+        (gdf::read_gdf(name, text.unwrap_or_default())?, "GDF")
+    } else {
+        return Err(Error::HullFormat {
+            name: name.to_string(),
+            reason: "unknown format: give an STL, GDF or .hull.json file".into(),
+        });
+    };
+    let report = check_mesh(name, &mut mesh)?;
+    let mut notes = vec![format!(
+        "{name}: {kind} mesh, {} panels, {:.1} m³ enclosed",
+        report.panels, report.volume_m3
+    )];
+    notes.extend(report.repairs);
+    notes.extend(report.notes);
+    Ok(Hull::from_mesh(name, mesh, notes))
+}
+
+/// The DTMB 5415 loading of the paper (Table 1): Δ 8635 t, KG 7.555 m, LCG 70.137 m from AP,
+/// kxx 6.932 m in water, kyy 36.802 m in air, α 0.0085 1/s, β 0.1237 1/rad, ρ 1025 kg/m³.
+pub fn dtmb5415_particulars() -> Particulars {
+    Particulars {
+        displacement_t: Some(8635.0),
+        kg_m: Some(7.555),
+        lcg_m: Some(70.137),
+        kxx_m: Some(6.932),
+        kyy_m: Some(36.802),
+        alpha_per_s: Some(0.0085),
+        beta_per_rad: Some(0.1237),
+        density_kg_m3: Some(1025.0),
+    }
+}
+
+/// Make `hulls/dtmb5415.hull.json` from the sections CSV of `shared/data/dtmb5415`
+/// (LPP 142.0 m: the length at which the surface's volume matches the paper's, see that
+/// folder's README).
+pub fn dtmb5415_file(sections_csv: &str) -> Result<HullFile> {
+    let mut f = HullFile::from_sections_csv("DTMB 5415", sections_csv, 142.0)?;
+    f.source = "shared/data/dtmb5415/dtmb5415_sections_L142.0.csv (sampled from mathLab/WaveBEMapp-DTMB-5415 goteborg_original.iges, MIT), full scale LPP 142.0 m; the split section at the AP joined keel to deck; closed by a flat deck and flat end caps when panelled; loading of Acanfora & Cirillo 2017, Table 1".into();
+    f.particulars = dtmb5415_particulars();
+    Ok(f)
+}
+
+/// An analytic box barge: length `l`, beam `b`, depth `d` (m), two sections with sharp
+/// bilge corners, loaded to draft `t` (m) with KG `kg` (m) in water of 1025 kg/m³.
+pub fn box_barge_file(l: f64, b: f64, d: f64, t: f64, kg: f64) -> HullFile {
+    let pts = vec![[0.0, 0.0], [b / 2.0, 0.0], [b / 2.0, d]];
+    HullFile {
+        format: HULL_FORMAT_TAG.to_string(),
+        name: "box barge".into(),
+        source: format!("analytic box, L {l} m, B {b} m, D {d} m"),
+        lpp_m: l,
+        particulars: Particulars {
+            displacement_t: Some(l * b * t * 1.025),
+            kg_m: Some(kg),
+            lcg_m: Some(l / 2.0),
+            kxx_m: Some(0.4 * b),
+            kyy_m: Some(0.25 * l),
+            alpha_per_s: Some(0.0085),
+            beta_per_rad: Some(0.1237),
+            density_kg_m3: Some(1025.0),
+        },
+        sections: vec![
+            Section { x_m: 0.0, points: pts.clone() },
+            Section { x_m: l, points: pts },
+        ],
+    }
+}
+
+/// The Wigley hull y = (B/2)(1 − (2ξ/L)²)(1 − (ζ/T)²) below the waterline (ξ from
+/// midships, ζ depth below the design waterline), wall-sided above it up to depth `d`;
+/// `nx` sections, `nz` points below the waterline per section (cosine-spaced).
+pub fn wigley_file(l: f64, b: f64, t: f64, d: f64, nx: usize, nz: usize) -> HullFile {
+    let mut sections = Vec::with_capacity(nx);
+    for i in 0..nx {
+        let x = l * i as f64 / (nx - 1) as f64;
+        let xi = 2.0 * (x - l / 2.0) / l;
+        let hx = (b / 2.0) * (1.0 - xi * xi).max(0.0);
+        let mut points = Vec::new();
+        for k in 0..nz {
+            // z from the keel (0) up to the waterline (t), cosine-clustered at both ends.
+            let s = 0.5 * (1.0 - (std::f64::consts::PI * k as f64 / (nz - 1) as f64).cos());
+            let z = t * s;
+            let zeta = (t - z) / t;
+            points.push([hx * (1.0 - zeta * zeta), z]);
+        }
+        for k in 1..=4 {
+            points.push([hx, t + (d - t) * k as f64 / 4.0]);
+        }
+        sections.push(Section { x_m: x, points });
+    }
+    let volume = 4.0 / 9.0 * l * b * t;
+    HullFile {
+        format: HULL_FORMAT_TAG.to_string(),
+        name: "Wigley".into(),
+        source: format!("analytic Wigley hull, L {l} m, B {b} m, T {t} m, D {d} m: V = 4/9·LBT, KB = 5T/8, I_T = 4/105·LB³"),
+        lpp_m: l,
+        particulars: Particulars {
+            displacement_t: Some(volume * 1.025),
+            // GMt = KB + BMt − KG = 5T/8 + 3B²/(35T)... − KG: 1.78 m for the default hull.
+            kg_m: Some(0.56 * t),
+            lcg_m: Some(l / 2.0),
+            kxx_m: Some(0.4 * b),
+            kyy_m: Some(0.25 * l),
+            alpha_per_s: Some(0.0085),
+            beta_per_rad: Some(0.1237),
+            density_kg_m3: Some(1025.0),
+        },
+        sections,
+    }
+}
+
+/// The box barge shipped as `hulls/box_barge.hull.json`: 100 × 20 × 10 m, draft 4 m, KG 5 m.
+pub fn box_barge_default() -> HullFile {
+    box_barge_file(100.0, 20.0, 10.0, 4.0, 5.0)
+}
+
+/// The Wigley hull shipped as `hulls/wigley.hull.json`: L 100 m, B 10 m, T 6.25 m, D 10 m.
+pub fn wigley_default() -> HullFile {
+    wigley_file(100.0, 10.0, 6.25, 10.0, 81, 33)
+}

@@ -1,0 +1,525 @@
+//! The project's own hull file (`.hull.json`): transverse sections (starboard half-breadths,
+//! keel to deck edge) plus particulars and design loading; the importer from the sections CSV
+//! of `shared/data/dtmb5415`; and the mesh builder that turns sections into a closed panel
+//! mesh (sides, flat deck, flat end caps) at a chosen panel density.
+//! Depends on: serde, `hull::mesh`, `error`.
+
+use super::{Hull, Mesh, Particulars};
+use crate::{Error, Result};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// Format tag written in every hull file.
+pub const HULL_FORMAT: &str = "heelwave-hull/1";
+
+/// One transverse section: the starboard half (y ≥ 0) from the keel to the deck edge.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Section {
+    /// Longitudinal position from the aft perpendicular (m).
+    pub x_m: f64,
+    /// Points `[y, z]` (m): half-breadth and height above the baseline, keel first, deck edge last.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// A hull file: what `hulls/*.hull.json` holds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullFile {
+    /// Always [`HULL_FORMAT`].
+    pub format: String,
+    /// Name shown to the user.
+    pub name: String,
+    /// Where the geometry comes from and how it was made.
+    #[serde(default)]
+    pub source: String,
+    /// Length between perpendiculars (m).
+    pub lpp_m: f64,
+    /// Design loading and damping.
+    #[serde(default)]
+    pub particulars: Particulars,
+    /// Sections, aft to forward (x increasing).
+    pub sections: Vec<Section>,
+}
+
+/// How finely the sections are panelled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshDensity {
+    /// For the time domain (about 2 500 panels on DTMB 5415).
+    Coarse,
+    /// Between the two.
+    Medium,
+    /// For convergence checks (about 25 000 panels on DTMB 5415).
+    Fine,
+}
+
+impl MeshDensity {
+    /// (stations along the hull, points per half-section).
+    pub fn resolution(self) -> (usize, usize) {
+        match self {
+            MeshDensity::Coarse => (41, 15),
+            MeshDensity::Medium => (81, 25),
+            MeshDensity::Fine => (161, 49),
+        }
+    }
+}
+
+impl HullFile {
+    /// Parse a hull file from JSON text.
+    pub fn from_json(name: &str, text: &str) -> Result<HullFile> {
+        let f: HullFile = serde_json::from_str(text).map_err(|e| Error::HullFormat {
+            name: name.to_string(),
+            reason: e.to_string(),
+        })?;
+        f.validate(name)?;
+        Ok(f)
+    }
+
+    /// Check the sections: at least two, x strictly increasing, at least two finite points
+    /// each, y ≥ 0, positive length.
+    pub fn validate(&self, name: &str) -> Result<()> {
+        let bad = |reason: String| Error::HullFormat {
+            name: name.to_string(),
+            reason,
+        };
+        if self.format != HULL_FORMAT {
+            return Err(bad(format!(
+                "format is `{}`, expected `{HULL_FORMAT}`",
+                self.format
+            )));
+        }
+        if !(self.lpp_m.is_finite() && self.lpp_m > 0.0) {
+            return Err(bad(format!("lpp_m = {} must be positive", self.lpp_m)));
+        }
+        if self.sections.len() < 2 {
+            return Err(bad(format!(
+                "{} section(s): at least two are needed",
+                self.sections.len()
+            )));
+        }
+        for (i, s) in self.sections.iter().enumerate() {
+            if !s.x_m.is_finite() {
+                return Err(bad(format!("section {i}: x_m is not a finite number")));
+            }
+            if i > 0 && s.x_m <= self.sections[i - 1].x_m {
+                return Err(bad(format!(
+                    "section {i}: x_m = {} is not aft-to-forward (previous {})",
+                    s.x_m,
+                    self.sections[i - 1].x_m
+                )));
+            }
+            if s.points.len() < 2 {
+                return Err(bad(format!("section {i} at x = {} m has fewer than two points", s.x_m)));
+            }
+            for p in &s.points {
+                if !(p[0].is_finite() && p[1].is_finite()) {
+                    return Err(bad(format!("section {i} at x = {} m has a non-finite point", s.x_m)));
+                }
+                if p[0] < -1e-9 {
+                    return Err(bad(format!(
+                        "section {i} at x = {} m has y = {} < 0: give the starboard half only",
+                        s.x_m, p[0]
+                    )));
+                }
+            }
+            if polyline_length(&s.points) <= 0.0 {
+                return Err(bad(format!("section {i} at x = {} m has zero length", s.x_m)));
+            }
+        }
+        Ok(())
+    }
+
+    /// Import the sections CSV format of `shared/data/dtmb5415`
+    /// (`station,x_fromAP,part,k,y,z`, `#` comments). Pieces of a split section (`part > 0`)
+    /// are joined keel to deck in part order.
+    pub fn from_sections_csv(name: &str, text: &str, lpp_m: f64) -> Result<HullFile> {
+        let bad = |line: usize, reason: String| Error::HullFormat {
+            name: name.to_string(),
+            reason: format!("line {line}: {reason}"),
+        };
+        let mut rows: Vec<(f64, usize, usize, f64, f64)> = Vec::new();
+        let mut header_seen = false;
+        for (ln, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            if !header_seen {
+                header_seen = true;
+                if line.starts_with("station") {
+                    continue;
+                }
+            }
+            let f: Vec<&str> = line.split(',').map(str::trim).collect();
+            if f.len() < 6 {
+                return Err(bad(ln + 1, format!("expected 6 columns, found {}", f.len())));
+            }
+            let num = |s: &str| {
+                s.parse::<f64>()
+                    .map_err(|_| bad(ln + 1, format!("`{s}` is not a number")))
+            };
+            rows.push((
+                num(f[1])?,
+                num(f[2])? as usize,
+                num(f[3])? as usize,
+                num(f[4])?,
+                num(f[5])?,
+            ));
+        }
+        rows.sort_by(|a, b| {
+            a.0.partial_cmp(&b.0)
+                .unwrap()
+                .then(a.1.cmp(&b.1))
+                .then(a.2.cmp(&b.2))
+        });
+        let mut sections: Vec<Section> = Vec::new();
+        for (x, _part, _k, y, z) in rows {
+            match sections.last_mut() {
+                Some(s) if s.x_m == x => s.points.push([y.max(0.0), z]),
+                _ => sections.push(Section {
+                    x_m: x,
+                    points: vec![[y.max(0.0), z]],
+                }),
+            }
+        }
+        let f = HullFile {
+            format: HULL_FORMAT.to_string(),
+            name: name.to_string(),
+            source: String::new(),
+            lpp_m,
+            particulars: Particulars::default(),
+            sections,
+        };
+        f.validate(name)?;
+        Ok(f)
+    }
+
+    /// Build the closed panel mesh and the hull at the given density.
+    pub fn to_hull(&self, density: MeshDensity) -> Result<Hull> {
+        let (nx, m) = density.resolution();
+        let (mesh, deck_edge) = self.build_mesh(nx, m);
+        let mid = self.lpp_m / 2.0;
+        let depth = deck_edge
+            .iter()
+            .min_by(|a, b| (a.x - mid).abs().partial_cmp(&(b.x - mid).abs()).unwrap())
+            .map(|p| p.z)
+            .unwrap_or(0.0);
+        let mut mesh = mesh;
+        let report = super::check_mesh(&self.name, &mut mesh)?;
+        let mut notes = vec![format!(
+            "{}: {} sections panelled as {} panels ({:?})",
+            self.name,
+            self.sections.len(),
+            report.panels,
+            density
+        )];
+        notes.extend(report.repairs);
+        Ok(Hull {
+            name: self.name.clone(),
+            mesh,
+            lpp_m: self.lpp_m,
+            depth_m: depth,
+            deck_edge,
+            particulars: self.particulars.clone(),
+            notes,
+        })
+    }
+
+    /// Panel the sections: `nx` stations (given sections subsampled, or new ones interpolated
+    /// linearly between them), `m` points per half-section by arc length with corners kept.
+    /// Returns the mesh (outward winding by construction) and the starboard deck-edge points.
+    pub fn build_mesh(&self, nx: usize, m: usize) -> (Mesh, Vec<Vector3<f64>>) {
+        let m = m.max(2);
+        let params = common_parameters(&self.sections, m);
+        let rings: Vec<(f64, Vec<[f64; 2]>)> = self
+            .sections
+            .iter()
+            .map(|s| (s.x_m, resample(&s.points, &params)))
+            .collect();
+        let stations = choose_stations(&rings, nx.max(2));
+        let ns = stations.len();
+        // Vertex index: station i, side (0 = starboard, 1 = port), point j.
+        let mut mesh = Mesh::default();
+        let idx = |i: usize, side: usize, j: usize| ((i * 2 + side) * m + j) as u32;
+        for (x, ring) in &stations {
+            for side in 0..2 {
+                let sgn = if side == 0 { 1.0 } else { -1.0 };
+                for p in ring {
+                    mesh.vertices.push(Vector3::new(*x, sgn * p[0], p[1]));
+                }
+            }
+        }
+        let quad = |mesh: &mut Mesh, a: u32, b: u32, c: u32, d: u32| {
+            // a→b→c→d counter-clockwise seen from outside.
+            mesh.triangles.push([a, b, c]);
+            mesh.triangles.push([a, c, d]);
+        };
+        for i in 0..ns - 1 {
+            for j in 0..m - 1 {
+                // Starboard side: outward is +y, so go up (j) first then forward (i).
+                quad(&mut mesh, idx(i, 0, j), idx(i, 0, j + 1), idx(i + 1, 0, j + 1), idx(i + 1, 0, j));
+                // Port side: the mirror image, opposite winding.
+                quad(&mut mesh, idx(i, 1, j), idx(i + 1, 1, j), idx(i + 1, 1, j + 1), idx(i, 1, j + 1));
+            }
+            // Deck strip between the deck edges (outward +z).
+            let t = m - 1;
+            quad(&mut mesh, idx(i, 1, t), idx(i + 1, 1, t), idx(i + 1, 0, t), idx(i, 0, t));
+            // Bottom strip between the first points when they are off the centreline (-z).
+            quad(&mut mesh, idx(i, 0, 0), idx(i + 1, 0, 0), idx(i + 1, 1, 0), idx(i, 1, 0));
+        }
+        // End caps: flat fans from the centroid of each end section, using every ring vertex
+        // (no T-junctions with the side panels); skipped when the section has no area (a
+        // hull ending in a knife edge, whose sides then close by themselves).
+        for (i, outward) in [(0usize, -1.0f64), (ns - 1, 1.0)] {
+            let mut loop_idx: Vec<u32> = (0..m).map(|j| idx(i, 0, j)).collect();
+            loop_idx.extend((0..m).rev().map(|j| idx(i, 1, j)));
+            let pts: Vec<Vector3<f64>> = loop_idx.iter().map(|&k| mesh.vertices[k as usize]).collect();
+            // Shoelace in (y, z) and area centroid.
+            let (mut a2, mut cy, mut cz) = (0.0, 0.0, 0.0);
+            for k in 0..pts.len() {
+                let (p, q) = (pts[k], pts[(k + 1) % pts.len()]);
+                let c = p.y * q.z - q.y * p.z;
+                a2 += c;
+                cy += (p.y + q.y) * c;
+                cz += (p.z + q.z) * c;
+            }
+            if a2.abs() < 1e-9 {
+                continue;
+            }
+            let centre = Vector3::new(pts[0].x, cy / (3.0 * a2), cz / (3.0 * a2));
+            mesh.vertices.push(centre);
+            let c = (mesh.vertices.len() - 1) as u32;
+            for k in 0..loop_idx.len() {
+                let (p, q) = (loop_idx[k], loop_idx[(k + 1) % loop_idx.len()]);
+                // Orient each fan triangle so its normal points along `outward` x.
+                let (vp, vq) = (mesh.vertices[p as usize], mesh.vertices[q as usize]);
+                let nx = (vp - centre).cross(&(vq - centre)).x;
+                if nx * outward >= 0.0 {
+                    mesh.triangles.push([c, p, q]);
+                } else {
+                    mesh.triangles.push([c, q, p]);
+                }
+            }
+        }
+        let deck_edge = stations
+            .iter()
+            .map(|(x, r)| Vector3::new(*x, r[m - 1][0], r[m - 1][1]))
+            .collect();
+        let (lo, hi) = mesh.bounds();
+        mesh.weld(1e-9 * (hi - lo).norm().max(1.0));
+        remove_fins(&mut mesh);
+        (mesh, deck_edge)
+    }
+}
+
+/// Remove pairs of triangles on the same three vertices with opposite windings: where a
+/// section collapses onto the centreline (a knife-edge end), the starboard and port panels
+/// meet as a zero-thickness fin that contributes nothing and would make the mesh non-manifold.
+fn remove_fins(mesh: &mut Mesh) {
+    use std::collections::HashMap;
+    let mut seen: HashMap<[u32; 3], Vec<usize>> = HashMap::new();
+    for (i, t) in mesh.triangles.iter().enumerate() {
+        let mut k = *t;
+        k.sort_unstable();
+        seen.entry(k).or_default().push(i);
+    }
+    let mut drop = vec![false; mesh.triangles.len()];
+    for group in seen.values() {
+        if group.len() == 2 {
+            drop[group[0]] = true;
+            drop[group[1]] = true;
+        }
+    }
+    let mut i = 0;
+    mesh.triangles.retain(|_| {
+        i += 1;
+        !drop[i - 1]
+    });
+}
+
+/// Length of a polyline of `[y, z]` points (m).
+fn polyline_length(p: &[[f64; 2]]) -> f64 {
+    p.windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+        .sum()
+}
+
+/// Normalised arc-length positions of the corners (turning angle above 40°) of a section.
+fn corners(p: &[[f64; 2]]) -> Vec<f64> {
+    let total = polyline_length(p);
+    let mut s = 0.0;
+    let mut out = Vec::new();
+    for k in 1..p.len().saturating_sub(1) {
+        let d0 = [p[k][0] - p[k - 1][0], p[k][1] - p[k - 1][1]];
+        let d1 = [p[k + 1][0] - p[k][0], p[k + 1][1] - p[k][1]];
+        s += (d0[0] * d0[0] + d0[1] * d0[1]).sqrt();
+        let n0 = (d0[0] * d0[0] + d0[1] * d0[1]).sqrt();
+        let n1 = (d1[0] * d1[0] + d1[1] * d1[1]).sqrt();
+        if n0 > 0.0 && n1 > 0.0 {
+            let cos = (d0[0] * d1[0] + d0[1] * d1[1]) / (n0 * n1);
+            if cos < 40f64.to_radians().cos() {
+                out.push(s / total);
+            }
+        }
+    }
+    out
+}
+
+/// The arc-length parameters (per corner-separated piece) shared by all sections, so that
+/// every ring has the same `m` points and corners stay sharp: when every section has the same
+/// number of corners, each piece gets a share of the points proportional to its mean length;
+/// otherwise the points are spread uniformly.
+/// Returns for each of the `m` points (piece index, fraction within the piece).
+fn common_parameters(sections: &[Section], m: usize) -> Vec<(usize, f64)> {
+    let all: Vec<Vec<f64>> = sections.iter().map(|s| corners(&s.points)).collect();
+    let k = all[0].len();
+    let same = all.iter().all(|c| c.len() == k) && k + 1 < m;
+    if !same || k == 0 {
+        return (0..m).map(|j| (0, j as f64 / (m - 1) as f64)).collect();
+    }
+    // Mean piece fractions.
+    let mut frac = vec![0.0; k + 1];
+    for c in &all {
+        let mut prev = 0.0;
+        for (i, &ci) in c.iter().chain(std::iter::once(&1.0)).enumerate() {
+            frac[i] += (ci - prev) / all.len() as f64;
+            prev = ci;
+        }
+    }
+    // Intervals per piece (at least one each), by largest remainder.
+    let total = m - 1;
+    let mut n: Vec<usize> = frac.iter().map(|f| ((f * total as f64).floor() as usize).max(1)).collect();
+    while n.iter().sum::<usize>() > total {
+        let i = (0..n.len()).max_by_key(|&i| n[i]).unwrap();
+        n[i] -= 1;
+    }
+    while n.iter().sum::<usize>() < total {
+        let i = (0..n.len())
+            .max_by(|&a, &b| {
+                (frac[a] * total as f64 - n[a] as f64)
+                    .partial_cmp(&(frac[b] * total as f64 - n[b] as f64))
+                    .unwrap()
+            })
+            .unwrap();
+        n[i] += 1;
+    }
+    let mut out = vec![(0, 0.0)];
+    for (piece, &ni) in n.iter().enumerate() {
+        for q in 1..=ni {
+            out.push((piece, q as f64 / ni as f64));
+        }
+    }
+    out
+}
+
+/// Resample a section at the shared parameters.
+fn resample(p: &[[f64; 2]], params: &[(usize, f64)]) -> Vec<[f64; 2]> {
+    let total = polyline_length(p);
+    let mut cum = vec![0.0];
+    for w in p.windows(2) {
+        let d = ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt();
+        cum.push(cum.last().unwrap() + d);
+    }
+    let c = corners(p);
+    let uses_corners = params.iter().any(|&(piece, _)| piece > 0);
+    let bounds: Vec<f64> = if uses_corners {
+        std::iter::once(0.0)
+            .chain(c.iter().copied())
+            .chain(std::iter::once(1.0))
+            .collect()
+    } else {
+        vec![0.0, 1.0]
+    };
+    params
+        .iter()
+        .map(|&(piece, f)| {
+            let s = (bounds[piece] + f * (bounds[piece + 1] - bounds[piece])) * total;
+            point_at(p, &cum, s)
+        })
+        .collect()
+}
+
+/// The point at arc length `s` along the polyline.
+fn point_at(p: &[[f64; 2]], cum: &[f64], s: f64) -> [f64; 2] {
+    let n = p.len();
+    if s <= 0.0 {
+        return p[0];
+    }
+    if s >= cum[n - 1] {
+        return p[n - 1];
+    }
+    let k = cum.partition_point(|&c| c <= s).clamp(1, n - 1);
+    let (s0, s1) = (cum[k - 1], cum[k]);
+    let t = if s1 > s0 { (s - s0) / (s1 - s0) } else { 0.0 };
+    [
+        p[k - 1][0] + t * (p[k][0] - p[k - 1][0]),
+        p[k - 1][1] + t * (p[k][1] - p[k - 1][1]),
+    ]
+}
+
+/// Stations for the mesh: all given rings subsampled evenly to `nx` when there are more, or
+/// completed with rings interpolated linearly in x when there are fewer.
+fn choose_stations(rings: &[(f64, Vec<[f64; 2]>)], nx: usize) -> Vec<(f64, Vec<[f64; 2]>)> {
+    let n = rings.len();
+    if n >= nx {
+        let mut out = Vec::with_capacity(nx);
+        let mut last = usize::MAX;
+        for q in 0..nx {
+            let i = ((q as f64) * (n - 1) as f64 / (nx - 1) as f64).round() as usize;
+            if i != last {
+                out.push(rings[i].clone());
+                last = i;
+            }
+        }
+        return out;
+    }
+    // Fewer sections than stations: split each interval into pieces proportional to its length.
+    let (x0, x1) = (rings[0].0, rings[n - 1].0);
+    let extra = nx - n;
+    let mut out = vec![rings[0].clone()];
+    let mut given = 0usize;
+    for w in rings.windows(2) {
+        let share = (w[1].0 - w[0].0) / (x1 - x0);
+        let want = ((share * (extra + n - 1) as f64).round() as usize).max(1);
+        given += want - 1;
+        for q in 1..want {
+            let t = q as f64 / want as f64;
+            let ring = w[0]
+                .1
+                .iter()
+                .zip(&w[1].1)
+                .map(|(a, b)| [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])])
+                .collect();
+            out.push((w[0].0 + t * (w[1].0 - w[0].0), ring));
+        }
+        out.push(w[1].clone());
+    }
+    let _ = given;
+    out
+}
+
+/// Write a hull file as JSON: one section per line, coordinates rounded to 0.01 mm, so the
+/// shipped files are small, stable and diffable.
+pub fn to_json(f: &HullFile) -> String {
+    let r = |v: f64| (v * 1e5).round() / 1e5;
+    let mut s = String::new();
+    s.push_str("{\n");
+    s.push_str(&format!("  \"format\": {},\n", serde_json::to_string(&f.format).unwrap()));
+    s.push_str(&format!("  \"name\": {},\n", serde_json::to_string(&f.name).unwrap()));
+    s.push_str(&format!("  \"source\": {},\n", serde_json::to_string(&f.source).unwrap()));
+    s.push_str(&format!("  \"lpp_m\": {},\n", f.lpp_m));
+    s.push_str(&format!("  \"particulars\": {},\n", serde_json::to_string(&f.particulars).unwrap()));
+    s.push_str("  \"sections\": [\n");
+    for (i, sec) in f.sections.iter().enumerate() {
+        let pts: Vec<String> = sec.points.iter().map(|p| format!("[{},{}]", r(p[0]), r(p[1]))).collect();
+        s.push_str(&format!(
+            "    {{\"x_m\": {}, \"points\": [{}]}}{}\n",
+            r(sec.x_m),
+            pts.join(","),
+            if i + 1 < f.sections.len() { "," } else { "" }
+        ));
+    }
+    s.push_str("  ]\n}\n");
+    s
+}

@@ -1,0 +1,27 @@
+//! heelwave: how far a ship rolls when a sudden heeling moment hits it in head or following
+//! waves.
+//!
+//! The physics core of the tool (Acanfora & Cirillo 2017, restated in `docs/model.md`):
+//! hull panels, the pressure integral on the instantaneous wetted surface, hydrostatics and
+//! the GZ curve, the heeling moment sized on it, the 4-DoF time-domain model and its
+//! integrator. This crate root holds no WebAssembly types: `wasm` (built only for
+//! `wasm32`) and `src/bin/heelwave.rs` are thin doors onto the same functions.
+//!
+//! Data flow: scenario → hull → equilibrium → model → integrator → results → analysis → plot.
+//! Units: SI and radians inside; degrees and tonnes only at the edges (scenario, outputs).
+#![warn(missing_docs)]
+
+pub mod api;
+pub mod error;
+pub mod hull;
+pub mod hydrostatics;
+pub mod integrate;
+pub mod pressure;
+pub mod scenario;
+pub mod ship;
+pub mod waves;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use error::{Error, Result};

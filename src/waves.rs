@@ -1,0 +1,94 @@
+//! Regular deep-water (Airy) waves with a heading: elevation, depth of a point below the
+//! instantaneous surface, and the stretched pressure of `docs/model.md`. Earth frame: X along
+//! the ship's course, Y to starboard, Z down from the still water level; the elevation ζ is
+//! positive up. Depends on: nothing but std.
+
+use std::f64::consts::PI;
+
+/// A regular wave ζ(X, Y, t) = a·r(t)·cos(k (X cos μ − Y sin μ) − ω t), deep water
+/// (k = ω²/g), travelling towards heading μ (0 = along the ship's course: following sea;
+/// π = against it: head sea). r(t) is the start-up ramp.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RegularWave {
+    /// Amplitude a (m), half the crest-to-trough height.
+    pub amplitude: f64,
+    /// Circular frequency ω (rad/s), in the Earth frame.
+    pub omega: f64,
+    /// Wave number k = ω²/g (rad/m).
+    pub k: f64,
+    /// Heading μ (rad): 0 following sea, π head sea.
+    pub heading: f64,
+    /// The ramp rises smoothly from 0 at t = `ramp_start` to 1 at `ramp_start + ramp_duration` (s).
+    pub ramp_start: f64,
+    /// Duration of the ramp (s); 0 means no ramp.
+    pub ramp_duration: f64,
+    /// cos μ and sin μ, cached.
+    cos_mu: f64,
+    sin_mu: f64,
+}
+
+impl RegularWave {
+    /// A wave of height `height` (m, crest to trough), frequency `omega` (rad/s) and heading
+    /// `heading` (rad), with gravity `g` (m/s²); no ramp.
+    pub fn new(height: f64, omega: f64, heading: f64, g: f64) -> Self {
+        RegularWave {
+            amplitude: 0.5 * height,
+            omega,
+            k: omega * omega / g,
+            heading,
+            ramp_start: 0.0,
+            ramp_duration: 0.0,
+            cos_mu: heading.cos(),
+            sin_mu: heading.sin(),
+        }
+    }
+
+    /// Wave length λ = 2π/k (m).
+    pub fn length(&self) -> f64 {
+        2.0 * PI / self.k
+    }
+
+    /// Set the start-up ramp: from `start` (s) over `duration` (s).
+    pub fn with_ramp(mut self, start: f64, duration: f64) -> Self {
+        self.ramp_start = start;
+        self.ramp_duration = duration.max(0.0);
+        self
+    }
+
+    /// Ramp factor r(t) ∈ [0, 1]: a C¹ smoothstep 3s² − 2s³.
+    #[inline]
+    pub fn ramp(&self, t: f64) -> f64 {
+        if self.ramp_duration <= 0.0 {
+            return 1.0;
+        }
+        let s = ((t - self.ramp_start) / self.ramp_duration).clamp(0.0, 1.0);
+        s * s * (3.0 - 2.0 * s)
+    }
+
+    /// Phase k (X cos μ − Y sin μ) − ω t (rad) at Earth point (X, Y) (m) and time t (s).
+    #[inline]
+    pub fn phase(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.k * (x * self.cos_mu - y * self.sin_mu) - self.omega * t
+    }
+
+    /// Elevation ζ (m, positive up) at Earth point (X, Y) (m) and time t (s).
+    #[inline]
+    pub fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.amplitude * self.ramp(t) * self.phase(x, y, t).cos()
+    }
+
+    /// Encounter frequency (rad/s) for a ship advancing at `speed` (m/s) along +X:
+    /// ω_e = |ω − k V cos μ|.
+    pub fn encounter_frequency(&self, speed: f64) -> f64 {
+        (self.omega - self.k * speed * self.cos_mu).abs()
+    }
+}
+
+/// The stretched pressure head p/(ρg) (m) at depth `z` (m, positive down from the still water
+/// level) under a surface of elevation `zeta` (m) with wave number `k` (rad/m):
+/// ζ e^{−k(z+ζ)} + z, zero on the surface z = −ζ (Wheeler-type stretching of the linear
+/// dynamic pressure, `docs/model.md`). Only meaningful where the point is wet (z + ζ > 0).
+#[inline]
+pub fn stretched_pressure_head(z: f64, zeta: f64, k: f64) -> f64 {
+    zeta * (-k * (z + zeta)).exp() + z
+}
