@@ -3,7 +3,9 @@
 //! adapters over exactly these, so the three doors print the same numbers and messages.
 //! Depends on: `scenario`, `hydrostatics`, `ship`.
 
-use crate::hydrostatics::{self, GzCurve, GzOptions, Heeling, HydrostaticTable, LeverSpec, Stability};
+use crate::hydrostatics::{
+    self, GzCurve, GzOptions, Heeling, HydrostaticTable, LeverSpec, Stability,
+};
 use crate::scenario::Scenario;
 use crate::ship::Ship;
 use crate::{Error, Result};
@@ -65,28 +67,51 @@ pub struct GzRequest {
 impl Default for GzRequest {
     fn default() -> Self {
         let d = GzOptions::default();
-        GzRequest { heel_max_deg: d.heel_max_deg, heel_step_deg: d.heel_step_deg }
+        GzRequest {
+            heel_max_deg: d.heel_max_deg,
+            heel_step_deg: d.heel_step_deg,
+        }
     }
 }
 
 /// `heelwave gz`.
 pub fn gz(scenario: &Scenario, request: &GzRequest, read: HullReader) -> Result<GzCurve> {
-    if !(request.heel_max_deg.is_finite() && request.heel_max_deg > 0.0 && request.heel_max_deg <= 180.0) {
-        return Err(Error::field("heel_max_deg", request.heel_max_deg, "must be in (0, 180] deg"));
+    if !(request.heel_max_deg.is_finite()
+        && request.heel_max_deg > 0.0
+        && request.heel_max_deg <= 180.0)
+    {
+        return Err(Error::field(
+            "heel_max_deg",
+            request.heel_max_deg,
+            "must be in (0, 180] deg",
+        ));
     }
-    if !(request.heel_step_deg.is_finite() && request.heel_step_deg >= 0.1 && request.heel_step_deg <= request.heel_max_deg) {
-        return Err(Error::field("heel_step_deg", request.heel_step_deg, "must be between 0.1 deg and heel_max_deg"));
+    if !(request.heel_step_deg.is_finite()
+        && request.heel_step_deg >= 0.1
+        && request.heel_step_deg <= request.heel_max_deg)
+    {
+        return Err(Error::field(
+            "heel_step_deg",
+            request.heel_step_deg,
+            "must be between 0.1 deg and heel_max_deg",
+        ));
     }
     let (ship, _) = resolve(scenario, read)?;
     hydrostatics::gz_curve(
         &ship,
-        &GzOptions { heel_max_deg: request.heel_max_deg, heel_step_deg: request.heel_step_deg },
+        &GzOptions {
+            heel_max_deg: request.heel_max_deg,
+            heel_step_deg: request.heel_step_deg,
+        },
     )
 }
 
 /// The lever specification of a scenario.
 pub fn lever_spec(scenario: &Scenario) -> Result<LeverSpec> {
-    match (scenario.heeling.lever_m, scenario.heeling.target_dynamic_angle_deg) {
+    match (
+        scenario.heeling.lever_m,
+        scenario.heeling.target_dynamic_angle_deg,
+    ) {
         (Some(l), _) => Ok(LeverSpec::Lever(l)),
         (None, Some(a)) => Ok(LeverSpec::TargetDynamicAngle(a.to_radians())),
         (None, None) => Err(Error::field(
@@ -115,5 +140,9 @@ pub fn heeling(scenario: &Scenario, read: HullReader) -> Result<HeelingOut> {
     let (ship, _) = resolve(scenario, read)?;
     let st: Stability = hydrostatics::stability(&ship)?;
     let h = hydrostatics::heeling(&ship, &st, lever_spec(scenario)?)?;
-    Ok(HeelingOut { heeling: h, gm_m: st.gm, vanishing_angle_deg: st.vanishing.map(f64::to_degrees) })
+    Ok(HeelingOut {
+        heeling: h,
+        gm_m: st.gm,
+        vanishing_angle_deg: st.vanishing.map(f64::to_degrees),
+    })
 }

@@ -37,7 +37,13 @@ pub fn roll_moment(moment: &Vector3<f64>, pose: &Pose) -> f64 {
 fn balance_draft(ship: &Ship, heel: f64, trim: f64, ws: &mut Workspace) -> Result<f64> {
     let need = ship.volume_needed();
     // Bounds on G's depth: the body-frame z extent of the rotated mesh.
-    let r = Pose { x_g: 0.0, z_g: 0.0, heel, trim }.rotation();
+    let r = Pose {
+        x_g: 0.0,
+        z_g: 0.0,
+        heel,
+        trim,
+    }
+    .rotation();
     let (mut zmin, mut zmax) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in &ship.body.vertices {
         let z = (r * v).z;
@@ -47,7 +53,17 @@ fn balance_draft(ship: &Ship, heel: f64, trim: f64, ws: &mut Workspace) -> Resul
     // z_g = −zmax: lowest point at the surface (dry); z_g = −zmin: highest point at the surface.
     let (mut lo, mut hi) = (-zmax, -zmin);
     let vol = |zg: f64, ws: &mut Workspace| {
-        immersed(&ship.body, &Pose { x_g: 0.0, z_g: zg, heel, trim }, ws).volume
+        immersed(
+            &ship.body,
+            &Pose {
+                x_g: 0.0,
+                z_g: zg,
+                heel,
+                trim,
+            },
+            ws,
+        )
+        .volume
     };
     let full = vol(hi, ws);
     if need >= full {
@@ -84,7 +100,12 @@ pub fn equilibrium(ship: &Ship, heeling_moment: f64) -> Result<Pose> {
     let mut ws = Workspace::default();
     let z0 = balance_draft(ship, 0.0, 0.0, &mut ws)?;
     let mut x = Vector3::new(z0, 0.0, 0.0); // z_g, trim, heel
-    let pose = |x: &Vector3<f64>| Pose { x_g: 0.0, z_g: x[0], trim: x[1], heel: x[2] };
+    let pose = |x: &Vector3<f64>| Pose {
+        x_g: 0.0,
+        z_g: x[0],
+        trim: x[1],
+        heel: x[2],
+    };
     let mut r = residuals(ship, &pose(&x), heeling_moment, &mut ws);
     for _ in 0..60 {
         if r.norm() < 1e-11 {
@@ -135,11 +156,21 @@ pub fn equilibrium(ship: &Ship, heeling_moment: f64) -> Result<Pose> {
 /// Balance in sinkage and trim at a fixed heel (rad): returns the pose and the righting
 /// lever GZ (m) = −K/(m g), K the roll moment of the pressure about the body x axis.
 /// `start` is the (z_g, trim) to start from (the previous angle of a curve).
-pub fn balance_at_heel(ship: &Ship, heel: f64, start: Option<(f64, f64)>, ws: &mut Workspace) -> Result<(Pose, f64)> {
+pub fn balance_at_heel(
+    ship: &Ship,
+    heel: f64,
+    start: Option<(f64, f64)>,
+    ws: &mut Workspace,
+) -> Result<(Pose, f64)> {
     let w = ship.weight();
     let l = ship.hull.lpp_m;
     let eval = |x: &Vector2<f64>, ws: &mut Workspace| {
-        let p = Pose { x_g: 0.0, z_g: x[0], trim: x[1], heel };
+        let p = Pose {
+            x_g: 0.0,
+            z_g: x[0],
+            trim: x[1],
+            heel,
+        };
         let loads = pressure_loads(&ship.body, &p, &StillWater, ship.rho * ship.g, ws);
         (
             Vector2::new((loads.force.z + w) / w, loads.moment.y / (w * l)),
@@ -193,7 +224,15 @@ pub fn balance_at_heel(ship: &Ship, heel: f64, start: Option<(f64, f64)>, ws: &m
             r.norm()
         )));
     }
-    Ok((Pose { x_g: 0.0, z_g: x[0], trim: x[1], heel }, -k / w))
+    Ok((
+        Pose {
+            x_g: 0.0,
+            z_g: x[0],
+            trim: x[1],
+            heel,
+        },
+        -k / w,
+    ))
 }
 
 /// The hydrostatic table of interface.md at the free-floating equilibrium.
@@ -261,11 +300,13 @@ pub fn table_at(ship: &Ship, pose: &Pose) -> HydrostaticTable {
     let awp = im.waterplane_area;
     let it = im.waterplane_moments[0] - awp * im.flotation[1].powi(2);
     let il = im.waterplane_moments[1] - awp * im.flotation[0].powi(2);
-    let depth_at = |x: f64| (g + r * ship.hull_to_body(&Vector3::new(x, 0.0, 0.0))).z;
+    let ap = ship.hull.ap_x_m;
+    // Drafts are depths of the baseline (hull z = 0) below the water.
+    let depth_at = |x: f64| (g + r * ship.hull_to_body(&Vector3::new(ap + x, 0.0, 0.0))).z;
     let lpp = ship.hull.lpp_m;
     let draft = depth_at(lpp / 2.0);
     let (lwl, bwl) = waterline_extent(ship, pose);
-    let am = section_area(ship, pose, lpp / 2.0, &mut ws);
+    let am = section_area(ship, pose, ap + lpp / 2.0, &mut ws);
     let bmt = it / im.volume;
     let bml = il / im.volume;
     HydrostaticTable {
@@ -302,7 +343,12 @@ fn waterline_extent(ship: &Ship, pose: &Pose) -> (f64, f64) {
     let r = pose.rotation();
     let g = pose.g_earth();
     let e: Vec<Vector3<f64>> = ship.body.vertices.iter().map(|v| g + r * v).collect();
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
     for t in &ship.body.triangles {
         for k in 0..3 {
             let (a, b) = (e[t[k] as usize], e[t[(k + 1) % 3] as usize]);
@@ -410,7 +456,8 @@ impl GzSpline {
         }
         let mut e = vec![0.0; n];
         for i in 1..n {
-            e[i] = e[i - 1] + h * (gz[i - 1] + gz[i]) / 2.0 - h.powi(3) * (m2[i - 1] + m2[i]) / 24.0;
+            e[i] =
+                e[i - 1] + h * (gz[i - 1] + gz[i]) / 2.0 - h.powi(3) * (m2[i - 1] + m2[i]) / 24.0;
         }
         GzSpline { heel, gz, m2, e }
     }
@@ -502,7 +549,10 @@ pub struct GzOptions {
 
 impl Default for GzOptions {
     fn default() -> Self {
-        GzOptions { heel_max_deg: 90.0, heel_step_deg: 2.0 }
+        GzOptions {
+            heel_max_deg: 90.0,
+            heel_step_deg: 2.0,
+        }
     }
 }
 
@@ -548,7 +598,10 @@ pub fn stability(ship: &Ship) -> Result<Stability> {
     let (upright, table) = hydrostatics(ship)?;
     let step = 1f64.to_radians();
     let mut ws = Workspace::default();
-    let mut poses = vec![Pose { heel: 0.0, ..upright }];
+    let mut poses = vec![Pose {
+        heel: 0.0,
+        ..upright
+    }];
     let mut gz = vec![0.0];
     let mut start = Some((upright.z_g, upright.trim));
     let mut vanishing = None;
@@ -574,20 +627,39 @@ pub fn stability(ship: &Ship) -> Result<Stability> {
         spline.first_root(lo, |p| spline.gz_at(p))
     });
     let deck_edge = deck_edge_immersion(ship, &spline, &poses, &mut ws);
-    Ok(Stability { upright, spline, poses, vanishing, deck_edge, gm: table.gmt_m })
+    Ok(Stability {
+        upright,
+        spline,
+        poses,
+        vanishing,
+        deck_edge,
+        gm: table.gmt_m,
+    })
 }
 
 /// Heel (rad) at which the first starboard deck-edge point reaches the water, with sinkage
 /// and trim free, by bisection between the grid angles; None below 90° if it never does.
-fn deck_edge_immersion(ship: &Ship, spline: &GzSpline, poses: &[Pose], ws: &mut Workspace) -> Option<f64> {
+fn deck_edge_immersion(
+    ship: &Ship,
+    spline: &GzSpline,
+    poses: &[Pose],
+    ws: &mut Workspace,
+) -> Option<f64> {
     if ship.hull.deck_edge.is_empty() {
         return None;
     }
-    let pts: Vec<Vector3<f64>> = ship.hull.deck_edge.iter().map(|p| ship.hull_to_body(p)).collect();
+    let pts: Vec<Vector3<f64>> = ship
+        .hull
+        .deck_edge
+        .iter()
+        .map(|p| ship.hull_to_body(p))
+        .collect();
     let depth = |pose: &Pose| {
         let r = pose.rotation();
         let g = pose.g_earth();
-        pts.iter().map(|p| (g + r * p).z).fold(f64::NEG_INFINITY, f64::max)
+        pts.iter()
+            .map(|p| (g + r * p).z)
+            .fold(f64::NEG_INFINITY, f64::max)
     };
     let n = poses.len().min(91);
     for i in 1..n {
@@ -596,7 +668,9 @@ fn deck_edge_immersion(ship: &Ship, spline: &GzSpline, poses: &[Pose], ws: &mut 
             let mut st = (poses[i - 1].z_g, poses[i - 1].trim);
             for _ in 0..40 {
                 let m = 0.5 * (a + b);
-                let Ok((p, _)) = balance_at_heel(ship, m, Some(st), ws) else { return Some(m) };
+                let Ok((p, _)) = balance_at_heel(ship, m, Some(st), ws) else {
+                    return Some(m);
+                };
                 if depth(&p) > 0.0 {
                     b = m;
                 } else {
@@ -621,7 +695,13 @@ pub fn gz_curve(ship: &Ship, options: &GzOptions) -> Result<GzCurve> {
     // agrees with the 1° spline to its interpolation error.
     let e: Vec<f64> = heel
         .iter()
-        .map(|&p| if p <= st.spline.max_heel() { st.spline.e_at(p) } else { f64::NAN })
+        .map(|&p| {
+            if p <= st.spline.max_heel() {
+                st.spline.e_at(p)
+            } else {
+                f64::NAN
+            }
+        })
         .collect();
     Ok(GzCurve {
         heel_deg: heel.iter().map(|p| p.to_degrees()).collect(),
@@ -663,7 +743,11 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
         LeverSpec::Lever(l) => l,
         LeverSpec::TargetDynamicAngle(phi) => {
             if phi > st.spline.max_heel() {
-                return Err(Error::field("heeling.target_dynamic_angle_deg", phi.to_degrees(), "beyond the computed GZ range"));
+                return Err(Error::field(
+                    "heeling.target_dynamic_angle_deg",
+                    phi.to_degrees(),
+                    "beyond the computed GZ range",
+                ));
             }
             if let Some(v) = st.vanishing {
                 if phi >= v {
@@ -681,7 +765,10 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
                     return Err(Error::field(
                         "heeling.target_dynamic_angle_deg",
                         format!("{:.2}", phi.to_degrees()),
-                        format!("cannot be reached: the energy balance is already met at {:.1}°", d.to_degrees()),
+                        format!(
+                            "cannot be reached: the energy balance is already met at {:.1}°",
+                            d.to_degrees()
+                        ),
                     ));
                 }
             }

@@ -37,17 +37,7 @@ impl Pose {
         let (sp, cp) = self.heel.sin_cos();
         let (st, ct) = self.trim.sin_cos();
         // R_y(θ) · R_x(φ)
-        Matrix3::new(
-            ct,
-            st * sp,
-            st * cp,
-            0.0,
-            cp,
-            -sp,
-            -st,
-            ct * sp,
-            ct * cp,
-        )
+        Matrix3::new(ct, st * sp, st * cp, 0.0, cp, -sp, -st, ct * sp, ct * cp)
     }
 
     /// Earth position of G (m).
@@ -194,7 +184,11 @@ pub fn pressure_loads<S: FreeSurface>(
             (t[1] + t[2]) * 0.5,
             (t[2] + t[0]) * 0.5,
         ];
-        let p = [surface.head(&m[0]), surface.head(&m[1]), surface.head(&m[2])];
+        let p = [
+            surface.head(&m[0]),
+            surface.head(&m[1]),
+            surface.head(&m[2]),
+        ];
         // ∫ p dS ≈ A/3 Σ p_i ;  ∫ p (r − G) dS ≈ A/3 Σ p_i (m_i − G)
         let ip = (p[0] + p[1] + p[2]) / 3.0;
         let ipr = ((m[0] - g) * p[0] + (m[1] - g) * p[1] + (m[2] - g) * p[2]) / 3.0;
@@ -263,8 +257,16 @@ pub fn immersed(mesh: &BodyMesh, pose: &Pose, ws: &mut Workspace) -> Immersed {
         iyy += s.z * third(&|r| r.x * r.x);
         ixy += s.z * third(&|r| r.x * r.y);
     });
-    let centre = if vol > 0.0 { first / vol } else { Vector3::zeros() };
-    let flotation = if awp > 0.0 { [fx / awp, fy / awp] } else { [0.0, 0.0] };
+    let centre = if vol > 0.0 {
+        first / vol
+    } else {
+        Vector3::zeros()
+    };
+    let flotation = if awp > 0.0 {
+        [fx / awp, fy / awp]
+    } else {
+        [0.0, 0.0]
+    };
     Immersed {
         volume: vol,
         centre,

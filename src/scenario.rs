@@ -86,7 +86,10 @@ pub struct Water {
 
 impl Default for Water {
     fn default() -> Self {
-        Water { density_kg_m3: 1025.0, gravity_m_s2: 9.81 }
+        Water {
+            density_kg_m3: 1025.0,
+            gravity_m_s2: 9.81,
+        }
     }
 }
 
@@ -116,7 +119,12 @@ pub struct Wave {
 
 impl Default for Wave {
     fn default() -> Self {
-        Wave { omega_rad_s: 0.6283, height_m: None, steepness: Some(0.02), heading_deg: 180.0 }
+        Wave {
+            omega_rad_s: 0.6283,
+            height_m: None,
+            steepness: Some(0.02),
+            heading_deg: 180.0,
+        }
     }
 }
 
@@ -186,7 +194,10 @@ pub struct Solver {
 
 impl Default for Solver {
     fn default() -> Self {
-        Solver { rtol: 1e-6, atol: 1e-8 }
+        Solver {
+            rtol: 1e-6,
+            atol: 1e-8,
+        }
     }
 }
 
@@ -196,7 +207,11 @@ fn range(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<()> {
         return Err(Error::field(field, v, "must be a finite number"));
     }
     if v < lo || v > hi {
-        return Err(Error::field(field, v, format!("must be between {lo} and {hi} {unit}")));
+        return Err(Error::field(
+            field,
+            v,
+            format!("must be between {lo} and {hi} {unit}"),
+        ));
     }
     Ok(())
 }
@@ -207,7 +222,11 @@ fn positive(field: &str, v: f64, hi: f64, unit: &str) -> Result<()> {
         return Err(Error::field(field, v, "must be a finite number"));
     }
     if v <= 0.0 || v > hi {
-        return Err(Error::field(field, v, format!("must be positive and at most {hi} {unit}")));
+        return Err(Error::field(
+            field,
+            v,
+            format!("must be positive and at most {hi} {unit}"),
+        ));
     }
     Ok(())
 }
@@ -242,8 +261,20 @@ impl Scenario {
         if let Some(v) = l.kyy_m {
             positive("loading.kyy_m", v, 1000.0, "m")?;
         }
-        range("water.density_kg_m3", self.water.density_kg_m3, 500.0, 2000.0, "kg/m³")?;
-        range("water.gravity_m_s2", self.water.gravity_m_s2, 1.0, 30.0, "m/s²")?;
+        range(
+            "water.density_kg_m3",
+            self.water.density_kg_m3,
+            500.0,
+            2000.0,
+            "kg/m³",
+        )?;
+        range(
+            "water.gravity_m_s2",
+            self.water.gravity_m_s2,
+            1.0,
+            30.0,
+            "m/s²",
+        )?;
         if let Some(a) = self.damping.alpha_per_s {
             range("damping.alpha_per_s", a, 0.0, 10.0, "1/s")?;
         }
@@ -261,12 +292,18 @@ impl Scenario {
             let g = self.water.gravity_m_s2;
             let steep = w.height(g) / w.length(g);
             if steep > 1.0 / 7.0 {
-                let field = if w.height_m.is_some() { "wave.height_m" } else { "wave.steepness" };
+                let field = if w.height_m.is_some() {
+                    "wave.height_m"
+                } else {
+                    "wave.steepness"
+                };
                 let value = w.height_m.or(w.steepness).unwrap_or(0.0);
                 return Err(Error::field(
                     field,
                     value,
-                    format!("gives steepness H/λ = {steep:.3}, above the breaking limit 1/7 ≈ 0.143"),
+                    format!(
+                        "gives steepness H/λ = {steep:.3}, above the breaking limit 1/7 ≈ 0.143"
+                    ),
                 ));
             }
             range("wave.heading_deg", w.heading_deg, -360.0, 360.0, "deg")?;
@@ -293,14 +330,29 @@ impl Scenario {
                 ));
             }
         }
-        range("heeling.crest_position", h.crest_position, 0.0, 1.0, "(x/Lpp from the AP)")?;
-        positive("heeling.pulse_roll_periods", h.pulse_roll_periods, 100.0, "roll periods")?;
+        range(
+            "heeling.crest_position",
+            h.crest_position,
+            0.0,
+            1.0,
+            "(x/Lpp from the AP)",
+        )?;
+        positive(
+            "heeling.pulse_roll_periods",
+            h.pulse_roll_periods,
+            100.0,
+            "roll periods",
+        )?;
         positive("duration_s", self.duration_s, 7200.0, "s")?;
         range("solver.rtol", self.solver.rtol, 1e-12, 1e-2, "")?;
         range("solver.atol", self.solver.atol, 1e-14, 1e-2, "")?;
         let hd = self.hydrodynamics.as_str();
         if hd.is_empty() {
-            return Err(Error::field("hydrodynamics", "\"\"", "must be `strip`, `none` or a path to WAMIT-format results"));
+            return Err(Error::field(
+                "hydrodynamics",
+                "\"\"",
+                "must be `strip`, `none` or a path to WAMIT-format results",
+            ));
         }
         Ok(())
     }
@@ -312,7 +364,14 @@ impl Scenario {
             return builtin_hull(&self.hull, self.mesh);
         }
         if self.hull.trim().is_empty() {
-            return Err(Error::field("hull", "\"\"", format!("give a built-in hull ({}) or a hull file", builtin_names().join(", "))));
+            return Err(Error::field(
+                "hull",
+                "\"\"",
+                format!(
+                    "give a built-in hull ({}) or a hull file",
+                    builtin_names().join(", ")
+                ),
+            ));
         }
         match read {
             Some(read) => {
@@ -338,7 +397,9 @@ impl Scenario {
             Some(v) => v,
             None => {
                 let v = 0.5 * height;
-                notes.push(format!("assumed KG = {v:.3} m (half the hull's height): give loading.kg_m"));
+                notes.push(format!(
+                    "assumed KG = {v:.3} m (half the hull's height): give loading.kg_m"
+                ));
                 v
             }
         };
@@ -346,23 +407,40 @@ impl Scenario {
             return Err(Error::field(
                 "loading.kg_m",
                 kg,
-                format!("is above the deck of {} (highest point {height:.3} m above the baseline)", hull.name),
+                format!(
+                    "is above the deck of {} (highest point {height:.3} m above the baseline)",
+                    hull.name
+                ),
             ));
         }
         if kg <= 0.0 {
-            return Err(Error::field("loading.kg_m", kg, "must be above the keel (positive)"));
+            return Err(Error::field(
+                "loading.kg_m",
+                kg,
+                "must be above the keel (positive)",
+            ));
         }
         let lcg = match self.loading.lcg_m.or(p.lcg_m) {
             Some(v) => v,
             None => {
                 let (_, c) = hull.mesh.volume_and_centroid();
-                notes.push(format!("assumed LCG = {:.3} m (the hull's volume centroid): give loading.lcg_m", c.x));
+                notes.push(format!(
+                    "assumed LCG = {:.3} m (the hull's volume centroid): give loading.lcg_m",
+                    c.x
+                ));
                 c.x
             }
         };
         let (lo, hi) = hull.mesh.bounds();
         if lcg < lo.x || lcg > hi.x {
-            return Err(Error::field("loading.lcg_m", lcg, format!("must lie along the hull, between {:.3} and {:.3} m", lo.x, hi.x)));
+            return Err(Error::field(
+                "loading.lcg_m",
+                lcg,
+                format!(
+                    "must lie along the hull, between {:.3} and {:.3} m",
+                    lo.x, hi.x
+                ),
+            ));
         }
         let mass = match (self.loading.displacement_t, self.loading.draft_m) {
             (Some(d), _) => d * 1000.0,
@@ -395,7 +473,9 @@ impl Scenario {
             Some(v) => v,
             None => {
                 let v = 0.4 * beam;
-                notes.push(format!("assumed kxx = {v:.3} m (0.4 B): give loading.kxx_m"));
+                notes.push(format!(
+                    "assumed kxx = {v:.3} m (0.4 B): give loading.kxx_m"
+                ));
                 v
             }
         };
@@ -403,7 +483,9 @@ impl Scenario {
             Some(v) => v,
             None => {
                 let v = 0.25 * hull.lpp_m;
-                notes.push(format!("assumed kyy = {v:.3} m (0.25 Lpp): give loading.kyy_m"));
+                notes.push(format!(
+                    "assumed kyy = {v:.3} m (0.25 Lpp): give loading.kyy_m"
+                ));
                 v
             }
         };
@@ -413,8 +495,14 @@ impl Scenario {
     /// Roll damping (α 1/s, β 1/rad): the scenario's, else the hull file's, else zero.
     pub fn damping_of(&self, hull: &Hull) -> (f64, f64) {
         (
-            self.damping.alpha_per_s.or(hull.particulars.alpha_per_s).unwrap_or(0.0),
-            self.damping.beta_per_rad.or(hull.particulars.beta_per_rad).unwrap_or(0.0),
+            self.damping
+                .alpha_per_s
+                .or(hull.particulars.alpha_per_s)
+                .unwrap_or(0.0),
+            self.damping
+                .beta_per_rad
+                .or(hull.particulars.beta_per_rad)
+                .unwrap_or(0.0),
         )
     }
 }
@@ -424,10 +512,23 @@ fn displacement_at_draft(hull: &Hull, t: f64, rho: f64) -> Result<f64> {
     use crate::pressure::{immersed, BodyMesh, Pose, Workspace};
     let height = hull.height_m();
     if t >= height {
-        return Err(Error::field("loading.draft_m", t, format!("is above the deck ({height:.3} m)")));
+        return Err(Error::field(
+            "loading.draft_m",
+            t,
+            format!("is above the deck ({height:.3} m)"),
+        ));
     }
     let body = BodyMesh::new(&hull.mesh, 0.0, 0.0);
     // Body z = −hull z (G at the origin of the hull frame); depth of G below water = t.
-    let im = immersed(&body, &Pose { x_g: 0.0, z_g: t, heel: 0.0, trim: 0.0 }, &mut Workspace::default());
+    let im = immersed(
+        &body,
+        &Pose {
+            x_g: 0.0,
+            z_g: t,
+            heel: 0.0,
+            trim: 0.0,
+        },
+        &mut Workspace::default(),
+    );
     Ok(im.volume * rho)
 }

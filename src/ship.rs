@@ -32,9 +32,28 @@ pub struct Ship {
 impl Ship {
     /// Put `hull` in water with the given loading.
     #[allow(clippy::too_many_arguments)]
-    pub fn new(hull: Hull, mass: f64, kg: f64, lcg: f64, kxx: f64, kyy: f64, rho: f64, g: f64) -> Ship {
+    pub fn new(
+        hull: Hull,
+        mass: f64,
+        kg: f64,
+        lcg: f64,
+        kxx: f64,
+        kyy: f64,
+        rho: f64,
+        g: f64,
+    ) -> Ship {
         let body = BodyMesh::new(&hull.mesh, lcg, kg);
-        Ship { hull, body, mass, kg, lcg, kxx, kyy, rho, g }
+        Ship {
+            hull,
+            body,
+            mass,
+            kg,
+            lcg,
+            kxx,
+            kyy,
+            rho,
+            g,
+        }
     }
 
     /// Weight m g (N).

@@ -3,6 +3,10 @@
 //! repair of `check_mesh` and of the parsers is exercised with a meaningful part of its
 //! message. Depends on: `heelwave::hull::{stl, gdf, check_mesh, Mesh}`, nalgebra.
 
+// The same tests run compiled to WebAssembly in Node (`wasm-pack test --node`).
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 use heelwave::hull::{check_mesh, gdf, stl, Mesh};
 use nalgebra::Vector3;
 

@@ -8,6 +8,10 @@
 //! 2.8–5.6× for the cases below), so 10× is a bound with room that a broken tableau,
 //! controller or error norm (errors orders of magnitude larger) cannot meet.
 
+// The same tests run compiled to WebAssembly in Node (`wasm-pack test --node`).
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 use heelwave::integrate::*;
 use std::alloc::{GlobalAlloc, Layout, System as SystemAlloc};
 use std::cell::Cell;
@@ -393,10 +397,13 @@ fn find_crossing_ignores_a_zero_at_the_step_start() {
 // the step shrinks to the floor), naming a time within ~rtol of the true blow-up at t = 1.
 #[test]
 fn blow_up_reports_step_size_underflow_near_the_singularity() {
-    let start = std::time::Instant::now();
-    let mut square = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = y[0] * y[0];
+    // Count the rhs calls instead of timing: the run must end after a bounded amount of work.
+    let mut calls = 0usize;
+    let mut square = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| {
+        calls += 1;
+        dy[0] = y[0] * y[0]
+    };
     let result = integrate(&mut square, 0.0, [1.0], 2.0, &[], &Options::default(), cont);
-    let elapsed = start.elapsed();
     match result {
         Err(IntegrateError::StepSizeUnderflow { t, h }) => {
             assert!((t - 1.0).abs() < 1e-3, "t = {t}");
@@ -404,7 +411,7 @@ fn blow_up_reports_step_size_underflow_near_the_singularity() {
         }
         other => panic!("expected StepSizeUnderflow, got {other:?}"),
     }
-    assert!(elapsed.as_secs_f64() < 0.5, "took {elapsed:?}");
+    assert!(calls < 20_000, "{calls} rhs evaluations before giving up");
     let msg = result.unwrap_err().to_string();
     assert!(msg.contains("underflow at t = 1.0000"), "{msg}");
 }

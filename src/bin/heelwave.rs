@@ -3,199 +3,213 @@
 //! CSV with `--csv`), and on bad input prints a one-line error on stderr and exits 1.
 //! Depends on: clap, serde_json, the `heelwave` library.
 
-use clap::{Parser, Subcommand};
-use heelwave::api;
-use heelwave::scenario::Scenario;
-use heelwave::{Error, Result};
-use std::io::Read;
-use std::process::ExitCode;
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use clap::{Parser, Subcommand};
+    use heelwave::api;
+    use heelwave::scenario::Scenario;
+    use heelwave::{Error, Result};
+    use std::io::Read;
+    use std::process::ExitCode;
 
-#[derive(Parser)]
-#[command(
-    name = "heelwave",
-    version,
-    about = "Dynamic roll angle of a ship under a sudden heeling moment in head and following waves"
-)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(Subcommand)]
-enum Command {
-    /// Free-floating equilibrium and the hydrostatic table.
-    Hydrostatics(Common),
-    /// Still-water GZ curve with free sinkage and trim.
-    Gz {
-        #[command(flatten)]
-        common: Common,
-        /// Largest heel (deg).
-        #[arg(long, default_value_t = 90.0)]
-        heel_max: f64,
-        /// Heel step (deg).
-        #[arg(long, default_value_t = 2.0)]
-        heel_step: f64,
-    },
-    /// Heeling lever (given or sized for the target dynamic angle) and its angles.
-    Heeling(Common),
-    /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
-    MakeHulls {
-        /// Folder with dtmb5415_sections_L142.0.csv.
-        #[arg(long, default_value = "../shared/data/dtmb5415")]
-        data: String,
-        /// Output folder.
-        #[arg(long, default_value = "hulls")]
-        out: String,
-    },
-}
-
-#[derive(clap::Args)]
-struct Common {
-    /// Scenario JSON file, `-` for standard input; omitted means `{}`.
-    scenario: Option<String>,
-    /// Print CSV instead of JSON (arrays as columns).
-    #[arg(long)]
-    csv: bool,
-}
-
-fn read_file(path: &str) -> Result<Vec<u8>> {
-    std::fs::read(path).map_err(|e| Error::Io(format!("cannot read {path}: {e}")))
-}
-
-fn read_scenario(arg: &Option<String>) -> Result<Scenario> {
-    let text = match arg.as_deref() {
-        None => "{}".to_string(),
-        Some("-") => {
-            let mut s = String::new();
-            std::io::stdin()
-                .read_to_string(&mut s)
-                .map_err(|e| Error::Io(format!("cannot read standard input: {e}")))?;
-            s
-        }
-        Some(p) => String::from_utf8(read_file(p)?)
-            .map_err(|_| Error::Io(format!("{p} is not UTF-8 text")))?,
-    };
-    Scenario::from_json(&text)
-}
-
-/// Print a serde value as JSON, or as CSV: array fields become columns (padded), scalars
-/// are written as `# name = value` comment lines first.
-fn print<T: serde::Serialize>(value: &T, csv: bool) -> Result<()> {
-    let v = serde_json::to_value(value).map_err(|e| Error::Io(e.to_string()))?;
-    let text = if csv {
-        to_csv(&v)
-    } else {
-        serde_json::to_string_pretty(&v).map_err(|e| Error::Io(e.to_string()))? + "\n"
-    };
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
-        // A closed pipe (`| head`) is the reader's choice, not an error.
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-            Err(Error::Io(format!("cannot write output: {e}")))
-        }
-        _ => Ok(()),
+    #[derive(Parser)]
+    #[command(
+        name = "heelwave",
+        version,
+        about = "Dynamic roll angle of a ship under a sudden heeling moment in head and following waves"
+    )]
+    struct Cli {
+        #[command(subcommand)]
+        command: Command,
     }
-}
 
-/// CSV text of a result: array fields as columns, other fields as `# name = value` lines.
-fn to_csv(v: &serde_json::Value) -> String {
-    use std::fmt::Write;
-    let mut s = String::new();
-    let obj = v.as_object().cloned().unwrap_or_default();
-    let mut cols: Vec<(String, Vec<serde_json::Value>)> = Vec::new();
-    for (k, val) in &obj {
-        match val {
-            serde_json::Value::Array(a) if a.iter().all(|x| !x.is_array() && !x.is_object()) => {
-                cols.push((k.clone(), a.clone()))
+    #[derive(Subcommand)]
+    enum Command {
+        /// Free-floating equilibrium and the hydrostatic table.
+        Hydrostatics(Common),
+        /// Still-water GZ curve with free sinkage and trim.
+        Gz {
+            #[command(flatten)]
+            common: Common,
+            /// Largest heel (deg).
+            #[arg(long, default_value_t = 90.0)]
+            heel_max: f64,
+            /// Heel step (deg).
+            #[arg(long, default_value_t = 2.0)]
+            heel_step: f64,
+        },
+        /// Heeling lever (given or sized for the target dynamic angle) and its angles.
+        Heeling(Common),
+        /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
+        MakeHulls {
+            /// Folder with dtmb5415_sections_L142.0.csv.
+            #[arg(long, default_value = "../shared/data/dtmb5415")]
+            data: String,
+            /// Output folder.
+            #[arg(long, default_value = "hulls")]
+            out: String,
+        },
+    }
+
+    #[derive(clap::Args)]
+    struct Common {
+        /// Scenario JSON file, `-` for standard input; omitted means `{}`.
+        scenario: Option<String>,
+        /// Print CSV instead of JSON (arrays as columns).
+        #[arg(long)]
+        csv: bool,
+    }
+
+    fn read_file(path: &str) -> Result<Vec<u8>> {
+        std::fs::read(path).map_err(|e| Error::Io(format!("cannot read {path}: {e}")))
+    }
+
+    fn read_scenario(arg: &Option<String>) -> Result<Scenario> {
+        let text = match arg.as_deref() {
+            None => "{}".to_string(),
+            Some("-") => {
+                let mut s = String::new();
+                std::io::stdin()
+                    .read_to_string(&mut s)
+                    .map_err(|e| Error::Io(format!("cannot read standard input: {e}")))?;
+                s
             }
-            serde_json::Value::Object(o) => {
-                for (k2, v2) in o {
-                    if let serde_json::Value::Array(a) = v2 {
-                        cols.push((format!("{k}.{k2}"), a.clone()));
-                    } else {
-                        let _ = writeln!(s, "# {k}.{k2} = {v2}");
+            Some(p) => String::from_utf8(read_file(p)?)
+                .map_err(|_| Error::Io(format!("{p} is not UTF-8 text")))?,
+        };
+        Scenario::from_json(&text)
+    }
+
+    /// Print a serde value as JSON, or as CSV: array fields become columns (padded), scalars
+    /// are written as `# name = value` comment lines first.
+    fn print<T: serde::Serialize>(value: &T, csv: bool) -> Result<()> {
+        let v = serde_json::to_value(value).map_err(|e| Error::Io(e.to_string()))?;
+        let text = if csv {
+            to_csv(&v)
+        } else {
+            serde_json::to_string_pretty(&v).map_err(|e| Error::Io(e.to_string()))? + "\n"
+        };
+        use std::io::Write;
+        let mut out = std::io::stdout().lock();
+        match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+            // A closed pipe (`| head`) is the reader's choice, not an error.
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                Err(Error::Io(format!("cannot write output: {e}")))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// CSV text of a result: array fields as columns, other fields as `# name = value` lines.
+    fn to_csv(v: &serde_json::Value) -> String {
+        use std::fmt::Write;
+        let mut s = String::new();
+        let obj = v.as_object().cloned().unwrap_or_default();
+        let mut cols: Vec<(String, Vec<serde_json::Value>)> = Vec::new();
+        for (k, val) in &obj {
+            match val {
+                serde_json::Value::Array(a)
+                    if a.iter().all(|x| !x.is_array() && !x.is_object()) =>
+                {
+                    cols.push((k.clone(), a.clone()))
+                }
+                serde_json::Value::Object(o) => {
+                    for (k2, v2) in o {
+                        if let serde_json::Value::Array(a) = v2 {
+                            cols.push((format!("{k}.{k2}"), a.clone()));
+                        } else {
+                            let _ = writeln!(s, "# {k}.{k2} = {v2}");
+                        }
                     }
                 }
+                other => {
+                    let _ = writeln!(s, "# {k} = {other}");
+                }
             }
-            other => {
-                let _ = writeln!(s, "# {k} = {other}");
+        }
+        if !cols.is_empty() {
+            let _ = writeln!(
+                s,
+                "{}",
+                cols.iter()
+                    .map(|c| c.0.as_str())
+                    .collect::<Vec<_>>()
+                    .join(",")
+            );
+            let n = cols.iter().map(|c| c.1.len()).max().unwrap_or(0);
+            for i in 0..n {
+                let row: Vec<String> = cols
+                    .iter()
+                    .map(|c| c.1.get(i).map(|x| x.to_string()).unwrap_or_default())
+                    .collect();
+                let _ = writeln!(s, "{}", row.join(","));
+            }
+        }
+        s
+    }
+
+    fn run(cli: Cli) -> Result<()> {
+        let reader: &dyn Fn(&str) -> Result<Vec<u8>> = &read_file;
+        match cli.command {
+            Command::Hydrostatics(c) => print(
+                &api::hydrostatics(&read_scenario(&c.scenario)?, Some(reader))?,
+                c.csv,
+            ),
+            Command::Gz {
+                common,
+                heel_max,
+                heel_step,
+            } => {
+                let req = api::GzRequest {
+                    heel_max_deg: heel_max,
+                    heel_step_deg: heel_step,
+                };
+                print(
+                    &api::gz(&read_scenario(&common.scenario)?, &req, Some(reader))?,
+                    common.csv,
+                )
+            }
+            Command::Heeling(c) => print(
+                &api::heeling(&read_scenario(&c.scenario)?, Some(reader))?,
+                c.csv,
+            ),
+            Command::MakeHulls { data, out } => {
+                let csv = read_file(&format!("{data}/dtmb5415_sections_L142.0.csv"))?;
+                let csv = String::from_utf8(csv)
+                    .map_err(|_| Error::Io("sections CSV is not UTF-8".into()))?;
+                let files = [
+                    ("dtmb5415", heelwave::hull::dtmb5415_file(&csv)?),
+                    ("box_barge", heelwave::hull::box_barge_default()),
+                    ("wigley", heelwave::hull::wigley_default()),
+                ];
+                for (name, f) in files {
+                    let path = format!("{out}/{name}.hull.json");
+                    std::fs::write(&path, heelwave::hull::sections::to_json(&f))
+                        .map_err(|e| Error::Io(format!("cannot write {path}: {e}")))?;
+                    eprintln!("wrote {path}");
+                }
+                Ok(())
             }
         }
     }
-    if !cols.is_empty() {
-        let _ = writeln!(
-            s,
-            "{}",
-            cols.iter()
-                .map(|c| c.0.as_str())
-                .collect::<Vec<_>>()
-                .join(",")
-        );
-        let n = cols.iter().map(|c| c.1.len()).max().unwrap_or(0);
-        for i in 0..n {
-            let row: Vec<String> = cols
-                .iter()
-                .map(|c| c.1.get(i).map(|x| x.to_string()).unwrap_or_default())
-                .collect();
-            let _ = writeln!(s, "{}", row.join(","));
+
+    pub fn main() -> ExitCode {
+        let cli = Cli::parse();
+        match run(cli) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("heelwave: error: {e}");
+                ExitCode::FAILURE
+            }
         }
     }
-    s
 }
 
-fn run(cli: Cli) -> Result<()> {
-    let reader: &dyn Fn(&str) -> Result<Vec<u8>> = &read_file;
-    match cli.command {
-        Command::Hydrostatics(c) => print(
-            &api::hydrostatics(&read_scenario(&c.scenario)?, Some(reader))?,
-            c.csv,
-        ),
-        Command::Gz {
-            common,
-            heel_max,
-            heel_step,
-        } => {
-            let req = api::GzRequest {
-                heel_max_deg: heel_max,
-                heel_step_deg: heel_step,
-            };
-            print(
-                &api::gz(&read_scenario(&common.scenario)?, &req, Some(reader))?,
-                common.csv,
-            )
-        }
-        Command::Heeling(c) => print(
-            &api::heeling(&read_scenario(&c.scenario)?, Some(reader))?,
-            c.csv,
-        ),
-        Command::MakeHulls { data, out } => {
-            let csv = read_file(&format!("{data}/dtmb5415_sections_L142.0.csv"))?;
-            let csv = String::from_utf8(csv)
-                .map_err(|_| Error::Io("sections CSV is not UTF-8".into()))?;
-            let files = [
-                ("dtmb5415", heelwave::hull::dtmb5415_file(&csv)?),
-                ("box_barge", heelwave::hull::box_barge_default()),
-                ("wigley", heelwave::hull::wigley_default()),
-            ];
-            for (name, f) in files {
-                let path = format!("{out}/{name}.hull.json");
-                std::fs::write(&path, heelwave::hull::sections::to_json(&f))
-                    .map_err(|e| Error::Io(format!("cannot write {path}: {e}")))?;
-                eprintln!("wrote {path}");
-            }
-            Ok(())
-        }
-    }
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    cli::main()
 }
 
-fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("heelwave: error: {e}");
-            ExitCode::FAILURE
-        }
-    }
-}
+/// The command line is native only; the WebAssembly build exports the library instead.
+#[cfg(target_arch = "wasm32")]
+fn main() {}

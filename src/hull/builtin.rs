@@ -3,7 +3,9 @@
 //! `hull` string (built-in name, file path contents) into a [`Hull`].
 //! Depends on: `hull::sections`, `hull::stl`, `hull::gdf`, `hull::check`.
 
-use super::{check_mesh, gdf, stl, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG};
+use super::{
+    check_mesh, gdf, stl, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG,
+};
 use crate::{Error, Result};
 
 const DTMB5415_JSON: &str = include_str!("../../hulls/dtmb5415.hull.json");
@@ -43,10 +45,7 @@ pub fn builtin_hull(name: &str, density: MeshDensity) -> Result<Hull> {
 pub fn load_hull(name: &str, contents: &[u8], density: MeshDensity) -> Result<Hull> {
     let lower = name.to_ascii_lowercase();
     let text = std::str::from_utf8(contents).ok();
-    let starts = |p: &str| {
-        text.map(|t| t.trim_start().starts_with(p))
-            .unwrap_or(false)
-    };
+    let starts = |p: &str| text.map(|t| t.trim_start().starts_with(p)).unwrap_or(false);
     if lower.ends_with(".json") || starts("{") {
         let t = text.ok_or_else(|| Error::HullFormat {
             name: name.to_string(),
@@ -119,8 +118,14 @@ pub fn box_barge_file(l: f64, b: f64, d: f64, t: f64, kg: f64) -> HullFile {
             density_kg_m3: Some(1025.0),
         },
         sections: vec![
-            Section { x_m: 0.0, points: pts.clone() },
-            Section { x_m: l, points: pts },
+            Section {
+                x_m: 0.0,
+                points: pts.clone(),
+            },
+            Section {
+                x_m: l,
+                points: pts,
+            },
         ],
     }
 }

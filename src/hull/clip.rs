@@ -28,7 +28,11 @@ pub fn clip_triangle(p: &[Vector3<f64>; 3], h: [f64; 3], mut emit: impl FnMut(&[
         1 => {
             let i = wet.iter().position(|&w| w).unwrap();
             let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            emit(&[p[i], cut(&p[i], &p[j], h[i], h[j]), cut(&p[i], &p[k], h[i], h[k])]);
+            emit(&[
+                p[i],
+                cut(&p[i], &p[j], h[i], h[j]),
+                cut(&p[i], &p[k], h[i], h[k]),
+            ]);
         }
         _ => {
             let i = wet.iter().position(|&w| !w).unwrap();

@@ -77,11 +77,20 @@ impl Mesh {
             vol += a.dot(&s) / 6.0;
             // ∫ x² dS over the triangle = area/6 (a²+b²+c²+ab+bc+ca) per component.
             for k in 0..3 {
-                let q = a[k] * a[k] + b[k] * b[k] + c[k] * c[k] + a[k] * b[k] + b[k] * c[k] + c[k] * a[k];
+                let q = a[k] * a[k]
+                    + b[k] * b[k]
+                    + c[k] * c[k]
+                    + a[k] * b[k]
+                    + b[k] * c[k]
+                    + c[k] * a[k];
                 first[k] += 0.5 * s[k] * q / 12.0; // ½ · (|s|/2 · n_k) · q/6 · ... = s_k q / 24
             }
         }
-        let centroid = if vol != 0.0 { first / vol } else { Vector3::zeros() };
+        let centroid = if vol != 0.0 {
+            first / vol
+        } else {
+            Vector3::zeros()
+        };
         (vol, centroid)
     }
 
@@ -137,7 +146,13 @@ impl Mesh {
         self.triangles = self
             .triangles
             .iter()
-            .map(|t| [remap[t[0] as usize], remap[t[1] as usize], remap[t[2] as usize]])
+            .map(|t| {
+                [
+                    remap[t[0] as usize],
+                    remap[t[1] as usize],
+                    remap[t[2] as usize],
+                ]
+            })
             .filter(|t| t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
             .collect();
     }

@@ -31,8 +31,11 @@ pub struct Hull {
     pub name: String,
     /// The closed panel mesh.
     pub mesh: Mesh,
-    /// Length between perpendiculars (m); the aft perpendicular is at x = 0.
+    /// Length between perpendiculars (m).
     pub lpp_m: f64,
+    /// x of the aft perpendicular in the hull frame (m): 0 for hull files; for a bare mesh
+    /// the aft end of its waterline at 40 % of its height.
+    pub ap_x_m: f64,
     /// Moulded depth at midships, baseline to deck edge (m).
     pub depth_m: f64,
     /// Starboard deck-edge points (m, hull frame), aft to forward.
@@ -74,14 +77,14 @@ pub struct Particulars {
 }
 
 impl Hull {
-    /// Build a hull from a bare mesh (STL, GDF): LPP from the length of the mesh at its
-    /// lowest 60 % of height, depth from its height, deck edge from the upper outer vertices.
+    /// Build a hull from a bare mesh (STL, GDF), whose coordinates are taken as the hull
+    /// frame as they are (x forward, y starboard, z up). A mesh carries no perpendiculars: the
+    /// Lpp is taken as the length of its waterline at 40 % of its height, from its aft end
+    /// (said in the notes); the deck edge is taken from its upper outer vertices.
     pub fn from_mesh(name: &str, mesh: Mesh, notes: Vec<String>) -> Hull {
         let (lo, hi) = mesh.bounds();
         let depth = hi.z - lo.z;
-        // Length between perpendiculars is not in a mesh file: take the waterline length at
-        // 60 % of the depth (said in the notes).
-        let zc = lo.z + 0.6 * depth;
+        let zc = lo.z + 0.4 * depth;
         let (mut xmin, mut xmax) = (f64::INFINITY, f64::NEG_INFINITY);
         for i in 0..mesh.triangles.len() {
             let c = mesh.corners(i);
@@ -103,20 +106,13 @@ impl Hull {
         let deck_edge = mesh_deck_edge(&mesh, 40);
         let mut notes = notes;
         notes.push(format!(
-            "mesh has no particulars: Lpp taken as the length at 60 % of its height, {lpp:.3} m, with the aft perpendicular at x = {xmin:.3} m"
+            "{name}: a mesh carries no perpendiculars: Lpp taken as its length at 40 % of its height, {lpp:.3} m, aft perpendicular at x = {xmin:.3} m; coordinates taken as x forward, y starboard, z up"
         ));
-        let mut mesh = mesh;
-        if xmin != 0.0 || lo.z != 0.0 {
-            mesh.translate(Vector3::new(-xmin, 0.0, -lo.z));
-        }
-        let deck_edge = deck_edge
-            .into_iter()
-            .map(|p| p + Vector3::new(-xmin, 0.0, -lo.z))
-            .collect();
         Hull {
             name: name.to_string(),
             mesh,
             lpp_m: lpp,
+            ap_x_m: xmin,
             depth_m: depth,
             deck_edge,
             particulars: Particulars::default(),
@@ -140,7 +136,9 @@ fn mesh_deck_edge(mesh: &Mesh, bins: usize) -> Vec<Vector3<f64>> {
         if v.y < 0.0 {
             continue;
         }
-        let b = (((v.x - lo.x) / len) * bins as f64).floor().clamp(0.0, (bins - 1) as f64) as usize;
+        let b = (((v.x - lo.x) / len) * bins as f64)
+            .floor()
+            .clamp(0.0, (bins - 1) as f64) as usize;
         let score = v.y + v.z;
         if best[b].is_none_or(|p| p.y + p.z < score) {
             best[b] = Some(*v);

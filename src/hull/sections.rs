@@ -110,11 +110,17 @@ impl HullFile {
                 )));
             }
             if s.points.len() < 2 {
-                return Err(bad(format!("section {i} at x = {} m has fewer than two points", s.x_m)));
+                return Err(bad(format!(
+                    "section {i} at x = {} m has fewer than two points",
+                    s.x_m
+                )));
             }
             for p in &s.points {
                 if !(p[0].is_finite() && p[1].is_finite()) {
-                    return Err(bad(format!("section {i} at x = {} m has a non-finite point", s.x_m)));
+                    return Err(bad(format!(
+                        "section {i} at x = {} m has a non-finite point",
+                        s.x_m
+                    )));
                 }
                 if p[0] < -1e-9 {
                     return Err(bad(format!(
@@ -124,7 +130,10 @@ impl HullFile {
                 }
             }
             if polyline_length(&s.points) <= 0.0 {
-                return Err(bad(format!("section {i} at x = {} m has zero length", s.x_m)));
+                return Err(bad(format!(
+                    "section {i} at x = {} m has zero length",
+                    s.x_m
+                )));
             }
         }
         Ok(())
@@ -153,7 +162,10 @@ impl HullFile {
             }
             let f: Vec<&str> = line.split(',').map(str::trim).collect();
             if f.len() < 6 {
-                return Err(bad(ln + 1, format!("expected 6 columns, found {}", f.len())));
+                return Err(bad(
+                    ln + 1,
+                    format!("expected 6 columns, found {}", f.len()),
+                ));
             }
             let num = |s: &str| {
                 s.parse::<f64>()
@@ -219,6 +231,7 @@ impl HullFile {
             name: self.name.clone(),
             mesh,
             lpp_m: self.lpp_m,
+            ap_x_m: 0.0,
             depth_m: depth,
             deck_edge,
             particulars: self.particulars.clone(),
@@ -235,7 +248,7 @@ impl HullFile {
         let rings: Vec<(f64, Vec<[f64; 2]>)> = self
             .sections
             .iter()
-            .map(|s| (s.x_m, resample(&s.points, &params)))
+            .map(|s| (s.x_m, keep_area(&s.points, resample(&s.points, &params))))
             .collect();
         let stations = choose_stations(&rings, nx.max(2));
         let ns = stations.len();
@@ -258,15 +271,39 @@ impl HullFile {
         for i in 0..ns - 1 {
             for j in 0..m - 1 {
                 // Starboard side: outward is +y, so go up (j) first then forward (i).
-                quad(&mut mesh, idx(i, 0, j), idx(i, 0, j + 1), idx(i + 1, 0, j + 1), idx(i + 1, 0, j));
+                quad(
+                    &mut mesh,
+                    idx(i, 0, j),
+                    idx(i, 0, j + 1),
+                    idx(i + 1, 0, j + 1),
+                    idx(i + 1, 0, j),
+                );
                 // Port side: the mirror image, opposite winding.
-                quad(&mut mesh, idx(i, 1, j), idx(i + 1, 1, j), idx(i + 1, 1, j + 1), idx(i, 1, j + 1));
+                quad(
+                    &mut mesh,
+                    idx(i, 1, j),
+                    idx(i + 1, 1, j),
+                    idx(i + 1, 1, j + 1),
+                    idx(i, 1, j + 1),
+                );
             }
             // Deck strip between the deck edges (outward +z).
             let t = m - 1;
-            quad(&mut mesh, idx(i, 1, t), idx(i + 1, 1, t), idx(i + 1, 0, t), idx(i, 0, t));
+            quad(
+                &mut mesh,
+                idx(i, 1, t),
+                idx(i + 1, 1, t),
+                idx(i + 1, 0, t),
+                idx(i, 0, t),
+            );
             // Bottom strip between the first points when they are off the centreline (-z).
-            quad(&mut mesh, idx(i, 0, 0), idx(i + 1, 0, 0), idx(i + 1, 1, 0), idx(i, 1, 0));
+            quad(
+                &mut mesh,
+                idx(i, 0, 0),
+                idx(i + 1, 0, 0),
+                idx(i + 1, 1, 0),
+                idx(i, 1, 0),
+            );
         }
         // End caps: flat fans from the centroid of each end section, using every ring vertex
         // (no T-junctions with the side panels); skipped when the section has no area (a
@@ -274,7 +311,10 @@ impl HullFile {
         for (i, outward) in [(0usize, -1.0f64), (ns - 1, 1.0)] {
             let mut loop_idx: Vec<u32> = (0..m).map(|j| idx(i, 0, j)).collect();
             loop_idx.extend((0..m).rev().map(|j| idx(i, 1, j)));
-            let pts: Vec<Vector3<f64>> = loop_idx.iter().map(|&k| mesh.vertices[k as usize]).collect();
+            let pts: Vec<Vector3<f64>> = loop_idx
+                .iter()
+                .map(|&k| mesh.vertices[k as usize])
+                .collect();
             // Shoelace in (y, z) and area centroid.
             let (mut a2, mut cy, mut cz) = (0.0, 0.0, 0.0);
             for k in 0..pts.len() {
@@ -389,7 +429,10 @@ fn common_parameters(sections: &[Section], m: usize) -> Vec<(usize, f64)> {
     }
     // Intervals per piece (at least one each), by largest remainder.
     let total = m - 1;
-    let mut n: Vec<usize> = frac.iter().map(|f| ((f * total as f64).floor() as usize).max(1)).collect();
+    let mut n: Vec<usize> = frac
+        .iter()
+        .map(|f| ((f * total as f64).floor() as usize).max(1))
+        .collect();
     while n.iter().sum::<usize>() > total {
         let i = (0..n.len()).max_by_key(|&i| n[i]).unwrap();
         n[i] -= 1;
@@ -431,6 +474,16 @@ fn resample(p: &[[f64; 2]], params: &[(usize, f64)]) -> Vec<[f64; 2]> {
     } else {
         vec![0.0, 1.0]
     };
+    if !uses_corners {
+        // Smooth sections: spread the points evenly in a blend of arc length and turning
+        // angle, so that bilges and the sonar dome get more of them than flat sides do
+        // (the chordal error of a panel grows with the curvature it spans).
+        let mu = blended_measure(p, &cum);
+        return params
+            .iter()
+            .map(|&(_, f)| point_at(p, &cum, invert_measure(&mu, &cum, f)))
+            .collect();
+    }
     params
         .iter()
         .map(|&(piece, f)| {
@@ -438,6 +491,142 @@ fn resample(p: &[[f64; 2]], params: &[(usize, f64)]) -> Vec<[f64; 2]> {
             point_at(p, &cum, s)
         })
         .collect()
+}
+
+/// Offset the interior points of a resampled section along their normals so that every
+/// chord keeps the area between it and the finely sampled section it replaces (the chordal
+/// loss of an inscribed polygon, about h³κ/12 per segment, would otherwise lower the volume
+/// and raise KB of a coarse mesh). The keel and deck-edge points stay where they are.
+fn keep_area(fine: &[[f64; 2]], coarse: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    let m = coarse.len();
+    if m < 3 {
+        return coarse;
+    }
+    let total = polyline_length(fine);
+    let mut cum = vec![0.0];
+    for w in fine.windows(2) {
+        cum.push(
+            cum.last().unwrap()
+                + ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt(),
+        );
+    }
+    // Arc-length position of each coarse point on the fine polyline.
+    let pos: Vec<f64> = coarse
+        .iter()
+        .map(|c| {
+            let mut best = (f64::INFINITY, 0.0);
+            for k in 0..fine.len() - 1 {
+                let (a, b) = (fine[k], fine[k + 1]);
+                let d = [b[0] - a[0], b[1] - a[1]];
+                let l2 = d[0] * d[0] + d[1] * d[1];
+                let t = if l2 > 0.0 {
+                    (((c[0] - a[0]) * d[0] + (c[1] - a[1]) * d[1]) / l2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let q = [a[0] + t * d[0], a[1] + t * d[1]];
+                let e = (q[0] - c[0]).powi(2) + (q[1] - c[1]).powi(2);
+                if e < best.0 {
+                    best = (e, cum[k] + t * (cum[k + 1] - cum[k]));
+                }
+            }
+            best.1
+        })
+        .collect();
+    let _ = total;
+    // Signed area between each chord and the fine polyline it spans (positive: the fine
+    // curve bulges to the right of the chord's direction, i.e. outward for a starboard
+    // section running keel to deck).
+    let mut lost = vec![0.0; m - 1];
+    let mut len = vec![0.0; m - 1];
+    for j in 0..m - 1 {
+        let (a, b) = (coarse[j], coarse[j + 1]);
+        let mut poly = vec![a];
+        for k in 0..fine.len() {
+            if cum[k] > pos[j] && cum[k] < pos[j + 1] {
+                poly.push(fine[k]);
+            }
+        }
+        poly.push(b);
+        // Shoelace of the loop a → fine points → b → a (counter-clockwise = bulge to the right).
+        let mut a2 = 0.0;
+        for k in 0..poly.len() {
+            let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
+            a2 += p[0] * q[1] - q[0] * p[1];
+        }
+        lost[j] = 0.5 * a2;
+        len[j] = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+    }
+    let mut out = coarse.clone();
+    for j in 1..m - 1 {
+        let (hp, hn) = (len[j - 1], len[j]);
+        if hp <= 0.0 || hn <= 0.0 {
+            continue;
+        }
+        let d = 0.5 * (lost[j - 1] / hp + lost[j] / hn);
+        // Right-hand normal of the direction from the previous to the next point.
+        let t = [
+            coarse[j + 1][0] - coarse[j - 1][0],
+            coarse[j + 1][1] - coarse[j - 1][1],
+        ];
+        let tl = (t[0] * t[0] + t[1] * t[1]).sqrt();
+        if tl <= 0.0 {
+            continue;
+        }
+        let n = [t[1] / tl, -t[0] / tl];
+        out[j] = [(coarse[j][0] + d * n[0]).max(0.0), coarse[j][1] + d * n[1]];
+    }
+    out
+}
+
+/// Share of the change of shape in the blended measure of [`choose_stations`].
+const STATION_CHANGE_WEIGHT: f64 = 0.5;
+
+/// Share of the turning angle in the blended measure of [`resample`].
+const TURNING_WEIGHT: f64 = 0.5;
+
+/// The blended measure μ at each polyline vertex, rising from 0 to 1: (1 − w)·s/L + w·T(s)/T,
+/// with T the cumulative turning angle (each vertex's turn split between its two segments).
+fn blended_measure(p: &[[f64; 2]], cum: &[f64]) -> Vec<f64> {
+    let n = p.len();
+    let mut turn = vec![0.0; n];
+    for k in 1..n.saturating_sub(1) {
+        let a = (p[k][1] - p[k - 1][1]).atan2(p[k][0] - p[k - 1][0]);
+        let b = (p[k + 1][1] - p[k][1]).atan2(p[k + 1][0] - p[k][0]);
+        let mut d = b - a;
+        while d > std::f64::consts::PI {
+            d -= 2.0 * std::f64::consts::PI;
+        }
+        while d < -std::f64::consts::PI {
+            d += 2.0 * std::f64::consts::PI;
+        }
+        turn[k] = d.abs();
+    }
+    // Cumulative turning at the vertices, each turn centred on its vertex.
+    let mut t = vec![0.0; n];
+    for k in 1..n {
+        t[k] = t[k - 1] + 0.5 * (turn[k - 1] + turn[k]);
+    }
+    let (lt, tt) = (cum[n - 1], t[n - 1]);
+    let w = if tt > 1e-9 { TURNING_WEIGHT } else { 0.0 };
+    (0..n)
+        .map(|k| (1.0 - w) * cum[k] / lt + if w > 0.0 { w * t[k] / tt } else { 0.0 })
+        .collect()
+}
+
+/// Arc length at which the measure reaches `f` ∈ [0, 1].
+fn invert_measure(mu: &[f64], cum: &[f64], f: f64) -> f64 {
+    let n = mu.len();
+    if f <= 0.0 {
+        return 0.0;
+    }
+    if f >= mu[n - 1] {
+        return cum[n - 1];
+    }
+    let k = mu.partition_point(|&m| m <= f).clamp(1, n - 1);
+    let (m0, m1) = (mu[k - 1], mu[k]);
+    let t = if m1 > m0 { (f - m0) / (m1 - m0) } else { 0.0 };
+    cum[k - 1] + t * (cum[k] - cum[k - 1])
 }
 
 /// The point at arc length `s` along the polyline.
@@ -463,10 +652,48 @@ fn point_at(p: &[[f64; 2]], cum: &[f64], s: f64) -> [f64; 2] {
 fn choose_stations(rings: &[(f64, Vec<[f64; 2]>)], nx: usize) -> Vec<(f64, Vec<[f64; 2]>)> {
     let n = rings.len();
     if n >= nx {
-        let mut out = Vec::with_capacity(nx);
+        // Keep the sections evenly spread in a blend of length and change of shape, so the
+        // ends (the rising stern, the sonar dome, the stem) keep more of them than the
+        // parallel middle body does.
+        let change: Vec<f64> = rings
+            .windows(2)
+            .map(|w| {
+                w[0].1
+                    .iter()
+                    .zip(&w[1].1)
+                    .map(|(a, b)| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt())
+                    .fold(0.0, f64::max)
+            })
+            .collect();
+        let total_change: f64 = change.iter().sum();
+        let length = rings[n - 1].0 - rings[0].0;
+        let w = if total_change > 0.0 {
+            STATION_CHANGE_WEIGHT
+        } else {
+            0.0
+        };
+        let mut mu = vec![0.0; n];
+        for i in 1..n {
+            mu[i] = mu[i - 1]
+                + (1.0 - w) * (rings[i].0 - rings[i - 1].0) / length
+                + if w > 0.0 {
+                    w * change[i - 1] / total_change
+                } else {
+                    0.0
+                };
+        }
+        let mut out: Vec<(f64, Vec<[f64; 2]>)> = Vec::with_capacity(nx);
         let mut last = usize::MAX;
         for q in 0..nx {
-            let i = ((q as f64) * (n - 1) as f64 / (nx - 1) as f64).round() as usize;
+            let target = q as f64 / (nx - 1) as f64 * mu[n - 1];
+            let i = (0..n)
+                .min_by(|&a, &b| {
+                    (mu[a] - target)
+                        .abs()
+                        .partial_cmp(&(mu[b] - target).abs())
+                        .unwrap()
+                })
+                .unwrap();
             if i != last {
                 out.push(rings[i].clone());
                 last = i;
@@ -505,14 +732,30 @@ pub fn to_json(f: &HullFile) -> String {
     let r = |v: f64| (v * 1e5).round() / 1e5;
     let mut s = String::new();
     s.push_str("{\n");
-    s.push_str(&format!("  \"format\": {},\n", serde_json::to_string(&f.format).unwrap()));
-    s.push_str(&format!("  \"name\": {},\n", serde_json::to_string(&f.name).unwrap()));
-    s.push_str(&format!("  \"source\": {},\n", serde_json::to_string(&f.source).unwrap()));
+    s.push_str(&format!(
+        "  \"format\": {},\n",
+        serde_json::to_string(&f.format).unwrap()
+    ));
+    s.push_str(&format!(
+        "  \"name\": {},\n",
+        serde_json::to_string(&f.name).unwrap()
+    ));
+    s.push_str(&format!(
+        "  \"source\": {},\n",
+        serde_json::to_string(&f.source).unwrap()
+    ));
     s.push_str(&format!("  \"lpp_m\": {},\n", f.lpp_m));
-    s.push_str(&format!("  \"particulars\": {},\n", serde_json::to_string(&f.particulars).unwrap()));
+    s.push_str(&format!(
+        "  \"particulars\": {},\n",
+        serde_json::to_string(&f.particulars).unwrap()
+    ));
     s.push_str("  \"sections\": [\n");
     for (i, sec) in f.sections.iter().enumerate() {
-        let pts: Vec<String> = sec.points.iter().map(|p| format!("[{},{}]", r(p[0]), r(p[1]))).collect();
+        let pts: Vec<String> = sec
+            .points
+            .iter()
+            .map(|p| format!("[{},{}]", r(p[0]), r(p[1])))
+            .collect();
         s.push_str(&format!(
             "    {{\"x_m\": {}, \"points\": [{}]}}{}\n",
             r(sec.x_m),

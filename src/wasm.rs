@@ -1,0 +1,89 @@
+//! The WebAssembly door (wasm-bindgen): the functions of `docs/interface.md` taking and
+//! returning plain JS objects through serde-wasm-bindgen, over exactly the functions the CLI
+//! calls (`api`). Errors arrive as thrown JS `Error`s with the CLI's one-line message; a
+//! panic (which must not happen) is turned into a console error by the panic hook instead of
+//! a silent blank. Only this file knows about wasm types.
+//! Depends on: wasm-bindgen, js-sys, serde-wasm-bindgen, `api`, `scenario`.
+
+use crate::api;
+use crate::scenario::Scenario;
+use wasm_bindgen::prelude::*;
+
+/// Install the panic hook once (called by the page on load; harmless to call again).
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+fn js_error(e: impl std::fmt::Display) -> JsValue {
+    js_sys::Error::new(&e.to_string()).into()
+}
+
+/// Serialize results as plain JS objects (maps as objects, not `Map`s).
+fn to_js<T: serde::Serialize>(v: &T) -> Result<JsValue, JsValue> {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(js_error)
+}
+
+/// Read a scenario object; `undefined`/`null` means `{}`. Goes through JSON text so that the
+/// messages for unknown fields and wrong types are the CLI's.
+fn scenario_from(value: JsValue) -> Result<Scenario, JsValue> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(Scenario::default());
+    }
+    let text = js_sys::JSON::stringify(&value)
+        .map_err(|_| js_error("scenario: not a JSON-serialisable object"))?;
+    Scenario::from_json(&String::from(text)).map_err(js_error)
+}
+
+fn options_from<T: serde::de::DeserializeOwned + Default>(
+    value: JsValue,
+    what: &str,
+) -> Result<T, JsValue> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(T::default());
+    }
+    let text = js_sys::JSON::stringify(&value)
+        .map_err(|_| js_error(format!("{what}: not a JSON-serialisable object")))?;
+    serde_json::from_str(&String::from(text)).map_err(|e| js_error(format!("{what}: {e}")))
+}
+
+/// `hydrostatics(scenario)`: the hydrostatic table at the free-floating equilibrium.
+#[wasm_bindgen]
+pub fn hydrostatics(scenario: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    to_js(&api::hydrostatics(&s, None).map_err(js_error)?)
+}
+
+/// `gz(scenario, options)`: the still-water GZ curve; options `{heel_max_deg, heel_step_deg}`.
+#[wasm_bindgen]
+pub fn gz(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let o: api::GzRequest = options_from(options, "gz options")?;
+    to_js(&api::gz(&s, &o, None).map_err(js_error)?)
+}
+
+/// `heeling(scenario)`: the heeling lever and its static and dynamic angles.
+#[wasm_bindgen]
+pub fn heeling(scenario: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    to_js(&api::heeling(&s, None).map_err(js_error)?)
+}
+
+/// The default scenario with every field spelt out (for the page's form).
+#[wasm_bindgen(js_name = defaultScenario)]
+pub fn default_scenario() -> Result<JsValue, JsValue> {
+    to_js(&Scenario::default())
+}
+
+/// Names of the built-in hulls.
+#[wasm_bindgen(js_name = builtinHulls)]
+pub fn builtin_hulls() -> Result<JsValue, JsValue> {
+    to_js(&crate::hull::builtin_names())
+}
+
+/// The crate version.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}

@@ -1,0 +1,190 @@
+//! The `heelwave` command line: JSON on stdout with the names of interface.md, and for bad
+//! input a one-line error on stderr, a non-zero exit and never a panic. Native only.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_heelwave"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn tmp(name: &str, bytes: &[u8]) -> String {
+    let dir = std::env::temp_dir().join(format!("heelwave-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, bytes).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+#[test]
+fn commands_print_the_interface_fields() {
+    let (code, out, err) = run(&["hydrostatics"], "");
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for k in [
+        "draft_m",
+        "trim_deg",
+        "heel_deg",
+        "volume_m3",
+        "lcb_m",
+        "kb_m",
+        "bmt_m",
+        "kmt_m",
+        "gmt_m",
+        "waterplane_area_m2",
+        "lcf_m",
+        "wetted_area_m2",
+        "cb",
+        "cp",
+        "cm",
+    ] {
+        assert!(v[k].is_number(), "hydrostatics lacks {k}");
+    }
+    let (code, out, _) = run(&["gz", "-", "--heel-max", "60", "--heel-step", "5"], "{}");
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["heel_deg"].as_array().unwrap().len(), 13);
+    for k in ["gz_m", "dynamic_lever_m_rad", "sinkage_m", "trim_deg"] {
+        assert_eq!(v[k].as_array().unwrap().len(), 13, "{k}");
+    }
+    assert!(v["vanishing_angle_deg"].is_number() && v["deck_edge_immersion_deg"].is_number());
+    let (code, out, _) = run(&["heeling"], "");
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for k in [
+        "lever_m",
+        "moment_kn_m",
+        "static_angle_deg",
+        "dynamic_angle_deg",
+    ] {
+        assert!(v[k].is_number(), "heeling lacks {k}");
+    }
+    let (code, out, _) = run(&["gz", "--csv", "--heel-step", "10"], "");
+    assert_eq!(code, 0);
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("dynamic_lever_m_rad,gz_m,heel_deg")),
+        "{out}"
+    );
+}
+
+#[test]
+fn bad_input_gives_one_line_and_a_nonzero_exit() {
+    let open_stl = {
+        // A single triangle: an open surface.
+        let mut s = String::from("solid x\n");
+        s += "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 10 0 0\nvertex 0 10 0\nendloop\nendfacet\nendsolid x\n";
+        tmp("open.stl", s.as_bytes())
+    };
+    let empty = tmp("empty.stl", b"");
+    let truncated = {
+        let mut b = vec![0u8; 80];
+        b.extend_from_slice(&12u32.to_le_bytes());
+        b.extend(vec![0u8; 50 * 11]);
+        tmp("truncated.stl", &b)
+    };
+    let scen = |hull: &str| {
+        format!(
+            r#"{{"hull":{},"loading":{{"displacement_t":100,"kg_m":1}}}}"#,
+            serde_json::to_string(hull).unwrap()
+        )
+    };
+    let cases: Vec<(Vec<&str>, String, &str)> = vec![
+        (vec!["hydrostatics", "-"], scen(&empty), "empty STL"),
+        (vec!["hydrostatics", "-"], scen(&truncated), "12 triangles"),
+        (vec!["hydrostatics", "-"], scen(&open_stl), "open mesh"),
+        (
+            vec!["hydrostatics", "-"],
+            scen("/nonexistent/hull.stl"),
+            "cannot read",
+        ),
+        (
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"displacement_t":-1}}"#.into(),
+            "loading.displacement_t",
+        ),
+        (
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"displacement_t":40000}}"#.into(),
+            "more than DTMB 5415 can float",
+        ),
+        (
+            vec!["heeling", "-"],
+            r#"{"loading":{"kg_m":17}}"#.into(),
+            "above the deck",
+        ),
+        (vec!["hydrostatics", "-"], "{not json".into(), "scenario"),
+        (
+            vec!["hydrostatics", "-"],
+            r#"{"colour":"red"}"#.into(),
+            "unknown field `colour`",
+        ),
+        (
+            vec!["gz", "-", "--heel-step", "0"],
+            "{}".into(),
+            "heel_step_deg",
+        ),
+        (
+            vec!["hydrostatics", "/nonexistent.json"],
+            String::new(),
+            "cannot read",
+        ),
+    ];
+    for (args, stdin, needle) in cases {
+        let (code, out, err) = run(&args, &stdin);
+        assert_ne!(code, 0, "{args:?} {stdin}: exit 0");
+        assert!(out.is_empty(), "{args:?}: printed on stdout: {out}");
+        assert_eq!(
+            err.trim_end().lines().count(),
+            1,
+            "{args:?} {stdin}: not one line: {err}"
+        );
+        assert!(!err.contains("panicked"), "{args:?}: panic: {err}");
+        assert!(
+            err.contains(needle),
+            "{args:?} {stdin}: `{err}` lacks `{needle}`"
+        );
+    }
+}
+
+#[test]
+fn shipped_hulls_are_reproducible_from_shared_data() {
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/dtmb5415");
+    let dir = std::env::temp_dir().join(format!("heelwave-hulls-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (code, _, err) = run(
+        &["make-hulls", "--data", data, "--out", dir.to_str().unwrap()],
+        "",
+    );
+    assert_eq!(code, 0, "{err}");
+    for name in ["dtmb5415", "box_barge", "wigley"] {
+        let made = std::fs::read_to_string(dir.join(format!("{name}.hull.json"))).unwrap();
+        let shipped = std::fs::read_to_string(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/hulls/").to_string() + name + ".hull.json",
+        )
+        .unwrap();
+        assert!(
+            made == shipped,
+            "hulls/{name}.hull.json differs from what `heelwave make-hulls` makes"
+        );
+    }
+}

@@ -1,0 +1,70 @@
+//! The WebAssembly API of interface.md, called as the page calls it (plain JS objects in and
+//! out), checked against the same values as the native tests. Runs only in
+//! `wasm-pack test --node`.
+#![cfg(target_arch = "wasm32")]
+
+use heelwave::wasm;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn obj(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).unwrap()
+}
+
+fn num(v: &JsValue, key: &str) -> f64 {
+    js_sys::Reflect::get(v, &JsValue::from_str(key))
+        .unwrap()
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn error_message(e: JsValue) -> String {
+    let e: js_sys::Error = e.into();
+    String::from(e.message())
+}
+
+#[wasm_bindgen_test]
+fn hydrostatics_of_the_default_scenario() {
+    let v = wasm::hydrostatics(JsValue::UNDEFINED).unwrap();
+    assert!((num(&v, "volume_m3") - 8635.0 / 1.025).abs() < 1e-6 * 8424.0);
+    assert!((num(&v, "kmt_m") - 9.493).abs() < 0.01 * 9.493);
+    let gm = num(&v, "gmt_m");
+    assert!((1.93..=1.95).contains(&gm), "GMt {gm}");
+}
+
+#[wasm_bindgen_test]
+fn box_barge_through_the_wasm_door_is_exact() {
+    let v = wasm::hydrostatics(obj(r#"{"hull":"box_barge"}"#)).unwrap();
+    assert!((num(&v, "bmt_m") - 400.0 / 48.0).abs() < 1e-9);
+    assert!((num(&v, "kb_m") - 2.0).abs() < 1e-9);
+}
+
+#[wasm_bindgen_test]
+fn heeling_and_gz() {
+    let h = wasm::heeling(JsValue::NULL).unwrap();
+    assert!((num(&h, "lever_m") - 0.50).abs() < 0.025);
+    assert!((num(&h, "static_angle_deg") - 15.0).abs() <= 1.0);
+    let g = wasm::gz(
+        JsValue::UNDEFINED,
+        obj(r#"{"heel_max_deg":60,"heel_step_deg":10}"#),
+    )
+    .unwrap();
+    let gz = js_sys::Reflect::get(&g, &JsValue::from_str("gz_m")).unwrap();
+    let gz: Vec<f64> = serde_wasm_bindgen::from_value(gz).unwrap();
+    assert_eq!(gz.len(), 7);
+    assert!(gz[3] > 0.9 && gz[3] < 1.1, "GZ(30°) {}", gz[3]);
+}
+
+#[wasm_bindgen_test]
+fn errors_are_thrown_with_the_cli_message() {
+    let e = wasm::hydrostatics(obj(r#"{"loading":{"kg_m":40}}"#)).unwrap_err();
+    let m = error_message(e);
+    assert!(
+        m.contains("loading.kg_m") && m.contains("above the deck"),
+        "{m}"
+    );
+    let e = wasm::hydrostatics(obj(r#"{"wave":{"omega_rad_s":"fast"}}"#)).unwrap_err();
+    assert!(error_message(e).starts_with("scenario:"));
+    let e = wasm::gz(JsValue::UNDEFINED, obj(r#"{"heel_step":3}"#)).unwrap_err();
+    assert!(error_message(e).contains("unknown field"));
+}
