@@ -9,7 +9,7 @@ use crate::pressure::{immersed, pressure_loads, Pose, StillWater, Workspace};
 use crate::ship::Ship;
 use crate::{Error, Result};
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Residuals of the balance at a pose: [(weight − buoyancy)/weight, pitch moment /(W·L),
 /// roll moment (plus the heeling moment) /(W·B)], dimensionless.
@@ -399,7 +399,7 @@ pub fn hydrostatics(ship: &Ship) -> Result<(Pose, HydrostaticTable)> {
 }
 
 /// The still-water GZ curve at constant displacement, sinkage and trim free.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct GzCurve {
     /// Heel angles (deg).
     pub heel_deg: Vec<f64>,
@@ -716,7 +716,7 @@ pub fn gz_curve(ship: &Ship, options: &GzOptions) -> Result<GzCurve> {
 }
 
 /// The heeling lever and its angles.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Heeling {
     /// Heeling lever l_h (m); the moment is Δ g l_h.
     pub lever_m: f64,

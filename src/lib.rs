@@ -16,6 +16,7 @@ pub mod error;
 pub mod hull;
 pub mod hydrostatics;
 pub mod integrate;
+pub mod plot;
 pub mod pressure;
 pub mod scenario;
 pub mod ship;

@@ -87,3 +87,23 @@ pub fn builtin_hulls() -> Result<JsValue, JsValue> {
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
+
+fn canvas_area(canvas_id: &str) -> Result<plotters::drawing::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>, JsValue> {
+    use plotters::prelude::IntoDrawingArea;
+    let backend = plotters_canvas::CanvasBackend::new(canvas_id)
+        .ok_or_else(|| js_error(format!("no <canvas id=\"{canvas_id}\"> in the page")))?;
+    Ok(backend.into_drawing_area())
+}
+
+/// Draw the GZ curve (a `gz()` result) and, when given, the heeling lever (a `heeling()`
+/// result) into the canvas with id `canvas_id`.
+#[wasm_bindgen(js_name = drawGz)]
+pub fn draw_gz(canvas_id: &str, gz: JsValue, heeling: JsValue) -> Result<(), JsValue> {
+    let gz: crate::hydrostatics::GzCurve = serde_wasm_bindgen::from_value(gz).map_err(js_error)?;
+    let h: Option<crate::hydrostatics::Heeling> = if heeling.is_undefined() || heeling.is_null() {
+        None
+    } else {
+        Some(serde_wasm_bindgen::from_value(heeling).map_err(js_error)?)
+    };
+    crate::plot::draw_gz(&canvas_area(canvas_id)?, &gz, h.as_ref()).map_err(js_error)
+}

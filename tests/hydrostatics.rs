@@ -247,13 +247,13 @@ fn dtmb5415_converges_with_panel_density() {
     let lc = heeling(
         &c,
         &stability(&c).unwrap(),
-        LeverSpec::TargetDynamicAngle(0.5236),
+        LeverSpec::TargetDynamicAngle(30f64.to_radians()),
     )
     .unwrap();
     let lf = heeling(
         &f,
         &stability(&f).unwrap(),
-        LeverSpec::TargetDynamicAngle(0.5236),
+        LeverSpec::TargetDynamicAngle(30f64.to_radians()),
     )
     .unwrap();
     assert!(
