@@ -146,3 +146,326 @@ pub fn heeling(scenario: &Scenario, read: HullReader) -> Result<HeelingOut> {
         vanishing_angle_deg: st.vanishing.map(f64::to_degrees),
     })
 }
+
+/// The radiation and diffraction coefficients for a scenario's `hydrodynamics` choice.
+pub fn coefficients_for(
+    ship: &Ship,
+    scenario: &Scenario,
+) -> Result<(crate::dynamics::Hydrodynamics, String)> {
+    match scenario.hydrodynamics.as_str() {
+        "none" => Ok((
+            crate::dynamics::Hydrodynamics::default(),
+            "none: hydrostatics and Froude–Krylov only (no radiation, no diffraction)".into(),
+        )),
+        other => crate::hydro_source::coefficients(ship, scenario, other),
+    }
+}
+
+/// Integrator statistics in the output.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct StatsOut {
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: usize,
+    /// Accepted steps.
+    pub accepted_steps: usize,
+    /// Rejected steps.
+    pub rejected_steps: usize,
+}
+
+impl From<crate::integrate::Stats> for StatsOut {
+    fn from(s: crate::integrate::Stats) -> Self {
+        StatsOut {
+            rhs_evaluations: s.rhs_evaluations,
+            accepted_steps: s.accepted_steps,
+            rejected_steps: s.rejected_steps,
+        }
+    }
+}
+
+/// Time series of a simulation, every `OUTPUT_INTERVAL_S` from t = 0.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Series {
+    /// Time (s).
+    pub t_s: Vec<f64>,
+    /// Surge: X_G − V t (m).
+    pub surge_m: Vec<f64>,
+    /// Heave of G from the still-water equilibrium, positive up (m).
+    pub heave_m: Vec<f64>,
+    /// Roll (deg), positive starboard down.
+    pub roll_deg: Vec<f64>,
+    /// Pitch (deg), positive bow up.
+    pub pitch_deg: Vec<f64>,
+    /// Surge velocity relative to the speed (m/s).
+    pub surge_rate_m_s: Vec<f64>,
+    /// Heave velocity, positive up (m/s).
+    pub heave_rate_m_s: Vec<f64>,
+    /// Roll rate (deg/s).
+    pub roll_rate_deg_s: Vec<f64>,
+    /// Pitch rate (deg/s).
+    pub pitch_rate_deg_s: Vec<f64>,
+    /// Heeling lever applied (m): moment/(Δ g).
+    pub heeling_lever_m: Vec<f64>,
+}
+
+impl Series {
+    fn push(&mut self, r: [f64; 10]) {
+        let cols = [
+            &mut self.t_s,
+            &mut self.surge_m,
+            &mut self.heave_m,
+            &mut self.roll_deg,
+            &mut self.pitch_deg,
+            &mut self.surge_rate_m_s,
+            &mut self.heave_rate_m_s,
+            &mut self.roll_rate_deg_s,
+            &mut self.pitch_rate_deg_s,
+            &mut self.heeling_lever_m,
+        ];
+        for (c, v) in cols.into_iter().zip(r) {
+            c.push(v);
+        }
+    }
+}
+
+/// Wave elevation along the hull at the moment's onset.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct WaveProfile {
+    /// Hull x from the AP (m).
+    pub x_m: Vec<f64>,
+    /// Elevation (m, positive up).
+    pub elevation_m: Vec<f64>,
+}
+
+/// Output of `simulate`.
+#[derive(Clone, Debug, Serialize)]
+pub struct SimulationOut {
+    /// First roll peak after the moment, in its direction (deg); null if none came.
+    pub dynamic_angle_deg: Option<f64>,
+    /// Time of that peak (s).
+    pub t_peak_s: Option<f64>,
+    /// Largest |roll| after the onset (deg).
+    pub max_roll_deg: f64,
+    /// Mean roll over the second half of the response (deg).
+    pub mean_roll_deg: f64,
+    /// Still-water static angle of the lever (deg).
+    pub static_angle_deg: Option<f64>,
+    /// Still-water energy-balance dynamic angle of the lever (deg).
+    pub energy_balance_dynamic_angle_deg: Option<f64>,
+    /// Whether the roll passed the capsize angle.
+    pub capsized: bool,
+    /// Time of capsize (s).
+    pub capsize_time_s: Option<f64>,
+    /// Capsize angle used (deg): the still-water vanishing angle, at most 90°.
+    pub capsize_angle_deg: f64,
+    /// Onset of the moment (s).
+    pub t_moment_s: f64,
+    /// Heeling lever (m).
+    pub lever_m: f64,
+    /// Heeling moment (kN·m).
+    pub moment_kn_m: f64,
+    /// Crest position at the onset (x/Lpp).
+    pub crest_position: f64,
+    /// Natural roll period 2π kxx/√(g GM) (s).
+    pub natural_roll_period_s: f64,
+    /// Upright GMt (m).
+    pub gm_m: f64,
+    /// Encounter frequency (rad/s; 0 in still water).
+    pub encounter_frequency_rad_s: f64,
+    /// Wave length (m), height (m).
+    pub wave_length_m: Option<f64>,
+    /// Wave height crest to trough (m).
+    pub wave_height_m: Option<f64>,
+    /// End of the start-up (s): ramp plus settling.
+    pub settle_time_s: f64,
+    /// Source of the radiation and diffraction terms.
+    pub hydrodynamics: String,
+    /// Integrator statistics (start-up and response).
+    pub stats: StatsOut,
+    /// Time series.
+    pub series: Series,
+    /// Wave along the hull at the onset.
+    pub wave_profile: WaveProfile,
+    /// What was assumed or left out.
+    pub notes: Vec<String>,
+}
+
+/// Build the case of a scenario.
+pub fn case(scenario: &Scenario, read: HullReader) -> Result<crate::simulation::Case> {
+    let (ship, notes) = resolve(scenario, read)?;
+    crate::simulation::Case::new(scenario, ship, notes, &coefficients_for)
+}
+
+/// `heelwave simulate`.
+pub fn simulate(scenario: &Scenario, read: HullReader) -> Result<SimulationOut> {
+    use crate::simulation::{
+        onset_time, respond, series_row, settle, startup_samples, wave_profile,
+    };
+    let case = case(scenario, read)?;
+    let settled = settle(&case)?;
+    let c = scenario.heeling.crest_position;
+    let t_on = onset_time(&case, &settled, c)?;
+    let y_on = settled.state_at(t_on);
+    let resp = respond(&case, t_on, y_on, true, false)?;
+    let mut series = Series::default();
+    for s in startup_samples(&settled, t_on)
+        .iter()
+        .chain(resp.samples.iter())
+    {
+        series.push(series_row(&case, s));
+    }
+    let profile = wave_profile(&case, t_on, &y_on, 41);
+    let mut stats = settled.stats;
+    // Only the part of the start-up up to the onset belongs to this run.
+    stats += resp.stats;
+    let w = &scenario.wave;
+    Ok(SimulationOut {
+        dynamic_angle_deg: resp.dynamic_angle.map(|d| d.0.to_degrees()),
+        t_peak_s: resp.dynamic_angle.map(|d| d.1),
+        max_roll_deg: resp.max_roll.to_degrees(),
+        mean_roll_deg: resp.mean_roll.to_degrees(),
+        static_angle_deg: case.heeling.static_angle_deg,
+        energy_balance_dynamic_angle_deg: case.heeling.dynamic_angle_deg,
+        capsized: resp.capsize.is_some(),
+        capsize_time_s: resp.capsize.map(|c| c.0),
+        capsize_angle_deg: case.capsize_angle.to_degrees(),
+        t_moment_s: t_on,
+        lever_m: case.heeling.lever_m,
+        moment_kn_m: case.heeling.moment_kn_m,
+        crest_position: c,
+        natural_roll_period_s: case.roll_period,
+        gm_m: case.stability.gm,
+        encounter_frequency_rad_s: case.omega_e,
+        wave_length_m: w.as_ref().map(|w| w.length(case.ship.g)),
+        wave_height_m: w.as_ref().map(|w| w.height(case.ship.g)),
+        settle_time_s: case.t_settle,
+        hydrodynamics: case.hydro_method.clone(),
+        stats: stats.into(),
+        series,
+        wave_profile: WaveProfile {
+            x_m: profile.iter().map(|p| p.0).collect(),
+            elevation_m: profile.iter().map(|p| p.1).collect(),
+        },
+        notes: case.notes.clone(),
+    })
+}
+
+/// Options of `sweep`: crest positions from..=to by step (x/Lpp).
+#[derive(Clone, Copy, Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SweepRequest {
+    /// First crest position.
+    pub from: f64,
+    /// Last crest position.
+    pub to: f64,
+    /// Step.
+    pub step: f64,
+    /// Run each branch for the whole duration (max roll over the run); false stops each
+    /// branch after its first swing (max roll is then over the first swing).
+    pub full: bool,
+}
+
+impl Default for SweepRequest {
+    fn default() -> Self {
+        SweepRequest {
+            from: 0.0,
+            to: 1.0,
+            step: 0.05,
+            full: true,
+        }
+    }
+}
+
+impl SweepRequest {
+    /// The crest positions, validated.
+    pub fn positions(&self) -> Result<Vec<f64>> {
+        for (name, v) in [("from", self.from), ("to", self.to)] {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(Error::field(
+                    &format!("crest.{name}"),
+                    v,
+                    "must be in [0, 1] (x/Lpp)",
+                ));
+            }
+        }
+        if !(self.step.is_finite() && self.step > 0.0 && self.step <= 1.0) {
+            return Err(Error::field("crest.step", self.step, "must be in (0, 1]"));
+        }
+        if self.to < self.from {
+            return Err(Error::field(
+                "crest.to",
+                self.to,
+                "must not be below crest.from",
+            ));
+        }
+        let n = ((self.to - self.from) / self.step + 1e-9).floor() as usize;
+        Ok((0..=n)
+            .map(|i| ((self.from + i as f64 * self.step) * 1e9).round() / 1e9)
+            .collect())
+    }
+}
+
+/// Output of `sweep`.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct SweepOut {
+    /// Crest positions (x/Lpp).
+    pub crest_position: Vec<f64>,
+    /// Dynamic angle at each (deg); null when no peak came (capsize first).
+    pub dynamic_angle_deg: Vec<Option<f64>>,
+    /// Largest |roll| (deg).
+    pub max_roll_deg: Vec<f64>,
+    /// Capsized.
+    pub capsized: Vec<bool>,
+    /// Onset times (s).
+    pub t_moment_s: Vec<f64>,
+    /// Still-water energy-balance dynamic angle of the lever (deg), the reference line.
+    pub energy_balance_dynamic_angle_deg: Option<f64>,
+    /// Heeling lever (m).
+    pub lever_m: f64,
+    /// Integrator statistics of the whole sweep (shared start-up once).
+    pub stats: Option<StatsOut>,
+}
+
+/// `heelwave sweep`: the dynamic angle against crest position, every branch started from the
+/// one shared start-up. `progress(done, total)` is called after each position.
+pub fn sweep(
+    scenario: &Scenario,
+    request: &SweepRequest,
+    read: HullReader,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<SweepOut> {
+    let positions = request.positions()?;
+    let case = case(scenario, read)?;
+    let settled = crate::simulation::settle(&case)?;
+    sweep_positions(&case, &settled, &positions, request.full, progress)
+}
+
+/// The sweep over given positions from a shared start-up.
+pub fn sweep_positions(
+    case: &crate::simulation::Case,
+    settled: &crate::simulation::Settled,
+    positions: &[f64],
+    full: bool,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<SweepOut> {
+    use crate::simulation::{onset_time, respond};
+    let mut out = SweepOut {
+        energy_balance_dynamic_angle_deg: case.heeling.dynamic_angle_deg,
+        lever_m: case.heeling.lever_m,
+        ..SweepOut::default()
+    };
+    let mut stats = settled.stats;
+    for (i, &c) in positions.iter().enumerate() {
+        let t_on = onset_time(case, settled, c)?;
+        let r = respond(case, t_on, settled.state_at(t_on), false, !full)?;
+        stats += r.stats;
+        out.crest_position.push(c);
+        out.dynamic_angle_deg
+            .push(r.dynamic_angle.map(|d| d.0.to_degrees()));
+        out.max_roll_deg.push(r.max_roll.to_degrees());
+        out.capsized.push(r.capsize.is_some());
+        out.t_moment_s.push(t_on);
+        progress(i + 1, positions.len());
+    }
+    out.stats = Some(stats.into());
+    Ok(out)
+}

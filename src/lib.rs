@@ -12,14 +12,17 @@
 #![warn(missing_docs)]
 
 pub mod api;
+pub mod dynamics;
 pub mod error;
 pub mod hull;
+pub mod hydro_source;
 pub mod hydrostatics;
 pub mod integrate;
 pub mod plot;
 pub mod pressure;
 pub mod scenario;
 pub mod ship;
+pub mod simulation;
 pub mod waves;
 
 #[cfg(target_arch = "wasm32")]

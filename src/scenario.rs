@@ -32,8 +32,10 @@ pub struct Scenario {
     pub heeling: HeelingSpec,
     /// `strip`, `none`, or a path to WAMIT-format results.
     pub hydrodynamics: String,
-    /// Simulated time (s).
+    /// Simulated time after the moment's onset (s).
     pub duration_s: f64,
+    /// Heel at the start (deg): a roll-decay test when the lever is 0.
+    pub initial_heel_deg: f64,
     /// Integrator tolerances.
     pub solver: Solver,
 }
@@ -51,6 +53,7 @@ impl Default for Scenario {
             heeling: HeelingSpec::default(),
             hydrodynamics: "strip".into(),
             duration_s: 150.0,
+            initial_heel_deg: 0.0,
             solver: Solver::default(),
         }
     }
@@ -344,6 +347,13 @@ impl Scenario {
             "roll periods",
         )?;
         positive("duration_s", self.duration_s, 7200.0, "s")?;
+        range(
+            "initial_heel_deg",
+            self.initial_heel_deg,
+            -60.0,
+            60.0,
+            "deg",
+        )?;
         range("solver.rtol", self.solver.rtol, 1e-12, 1e-2, "")?;
         range("solver.atol", self.solver.atol, 1e-14, 1e-2, "")?;
         let hd = self.hydrodynamics.as_str();

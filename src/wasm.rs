@@ -88,7 +88,12 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-fn canvas_area(canvas_id: &str) -> Result<plotters::drawing::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>, JsValue> {
+fn canvas_area(
+    canvas_id: &str,
+) -> Result<
+    plotters::drawing::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
+    JsValue,
+> {
     use plotters::prelude::IntoDrawingArea;
     let backend = plotters_canvas::CanvasBackend::new(canvas_id)
         .ok_or_else(|| js_error(format!("no <canvas id=\"{canvas_id}\"> in the page")))?;

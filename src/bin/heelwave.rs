@@ -40,6 +40,19 @@ mod cli {
         },
         /// Heeling lever (given or sized for the target dynamic angle) and its angles.
         Heeling(Common),
+        /// Time-domain simulation: the roll response to the heeling moment.
+        Simulate(Common),
+        /// Dynamic angle against the crest position at the moment's onset.
+        Sweep {
+            #[command(flatten)]
+            common: Common,
+            /// Crest positions FROM:TO:STEP (x/Lpp).
+            #[arg(long, default_value = "0:1:0.05")]
+            crest: String,
+            /// Stop each run after its first swing (the dynamic angle); max roll is then the first swing's.
+            #[arg(long)]
+            first_swing: bool,
+        },
         /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
         MakeHulls {
             /// Folder with dtmb5415_sections_L142.0.csv.
@@ -173,6 +186,38 @@ mod cli {
                 &api::heeling(&read_scenario(&c.scenario)?, Some(reader))?,
                 c.csv,
             ),
+            Command::Simulate(c) => print(
+                &api::simulate(&read_scenario(&c.scenario)?, Some(reader))?,
+                c.csv,
+            ),
+            Command::Sweep {
+                common,
+                crest,
+                first_swing,
+            } => {
+                let parts: Vec<&str> = crest.split(':').collect();
+                let nums: Vec<f64> = parts.iter().filter_map(|p| p.trim().parse().ok()).collect();
+                if parts.len() != 3 || nums.len() != 3 {
+                    return Err(Error::field(
+                        "--crest",
+                        &crest,
+                        "must be FROM:TO:STEP, e.g. 0:1:0.05",
+                    ));
+                }
+                let req = api::SweepRequest {
+                    from: nums[0],
+                    to: nums[1],
+                    step: nums[2],
+                    full: !first_swing,
+                };
+                let out = api::sweep(
+                    &read_scenario(&common.scenario)?,
+                    &req,
+                    Some(reader),
+                    &mut |_, _| {},
+                )?;
+                print(&out, common.csv)
+            }
             Command::MakeHulls { data, out } => {
                 let csv = read_file(&format!("{data}/dtmb5415_sections_L142.0.csv"))?;
                 let csv = String::from_utf8(csv)

@@ -33,7 +33,7 @@ mod solver;
 mod tableau;
 
 pub use solver::{
-    find_crossing, integrate, Control, Outcome, Step, CROSSING_SAMPLES, CROSSING_TOL,
+    find_crossing, integrate, Control, DenseSegment, Outcome, Step, CROSSING_SAMPLES, CROSSING_TOL,
 };
 
 use std::ops::{Add, AddAssign};

@@ -97,6 +97,48 @@ impl<const N: usize> Step<'_, N> {
         let th = (t - self.t0) / self.h;
         (th, 1.0 - th)
     }
+
+    /// An owned copy of this step's dense output, to keep after the integration moves on
+    /// (a sweep branches every crest position from the stored segments of one shared run).
+    pub fn to_segment(&self) -> DenseSegment<N> {
+        DenseSegment {
+            t0: self.t0,
+            t1: self.t1,
+            h: self.h,
+            y0: *self.y0,
+            y1: *self.y1,
+            cont: *self.cont,
+        }
+    }
+}
+
+/// An owned accepted step: the same dense output as [`Step`], without the borrows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DenseSegment<const N: usize> {
+    /// Start of the step (s).
+    pub t0: f64,
+    /// End of the step (s).
+    pub t1: f64,
+    h: f64,
+    /// State at `t0`.
+    pub y0: [f64; N],
+    /// State at `t1`.
+    pub y1: [f64; N],
+    cont: [[f64; N]; 5],
+}
+
+impl<const N: usize> DenseSegment<N> {
+    /// The borrowed view, to use [`Step::interpolate`] and [`find_crossing`] on it.
+    pub fn as_step(&self) -> Step<'_, N> {
+        Step {
+            t0: self.t0,
+            t1: self.t1,
+            y0: &self.y0,
+            y1: &self.y1,
+            h: self.h,
+            cont: &self.cont,
+        }
+    }
 }
 
 /// Result of a call to [`integrate`].

@@ -1,0 +1,274 @@
+//! The 4-DoF equations of motion of `docs/model.md` (surge, heave, roll, pitch) as an
+//! integrator [`System`]: nonlinear hydrostatic + Froude–Krylov loads from the pressure
+//! integral on the instantaneous wetted surface, linear + quadratic roll damping that always
+//! opposes the roll rate, constant radiation added mass and damping acting on the motions
+//! relative to the steady advance, harmonic linear diffraction forces, a proportional surge
+//! controller that holds the speed, and the heeling moment.
+//!
+//! State (SI, Earth frame of `docs/conventions.md`): `[X_G, Z_G, φ, θ, Ẋ_G, Ż_G, φ̇, θ̇]`.
+//! The translational equations are written in the Earth frame, m Ẍ = ΣF_X and
+//! m Z̈ = m g + ΣF_Z (the paper's body-frame Eq. 1 with its transport terms q w, q u is the
+//! same law in body axes; with sway restrained, the Earth form needs no transport terms);
+//! the rotations use φ̇ = p, θ̇ = q, the paper's 4-DoF simplification (the gyroscopic
+//! coupling of restrained sway and yaw is neglected). Roll: I'x φ̈ = K − 2α I'x φ̇ −
+//! β I'x |φ̇| φ̇ + K_heel(t) with I'x = m kxx² (kxx in water); pitch: (Iy + A55) θ̈ + A53 Z̈ =
+//! M − B53 Ż − B55 θ̇ + M_diff with Iy = m kyy² (kyy in air).
+//! Depends on: `pressure`, `waves`, `ship`, `integrate`, `hydrostatics::roll_moment`, nalgebra.
+
+use crate::hydrostatics::roll_moment;
+use crate::integrate::System;
+use crate::pressure::{pressure_loads, Pose, StillWater, WaveAt, Workspace};
+use crate::ship::Ship;
+use crate::waves::RegularWave;
+use nalgebra::{Matrix2, Vector2};
+
+/// Number of state variables.
+pub const N: usize = 8;
+/// Index of X_G (m) in the state.
+pub const X: usize = 0;
+/// Index of Z_G (m, depth of G, positive down).
+pub const Z: usize = 1;
+/// Index of the heel φ (rad).
+pub const PHI: usize = 2;
+/// Index of the pitch θ (rad, bow up).
+pub const THETA: usize = 3;
+/// Index of Ẋ_G (m/s).
+pub const VX: usize = 4;
+/// Index of Ż_G (m/s).
+pub const VZ: usize = 5;
+/// Index of the roll rate φ̇ (rad/s).
+pub const P: usize = 6;
+/// Index of the pitch rate θ̇ (rad/s).
+pub const Q: usize = 7;
+
+/// A complex amplitude (re, im).
+pub type Complex = (f64, f64);
+
+/// Constant radiation coefficients at the encounter frequency and the linear diffraction
+/// excitation, in the degrees of freedom surge (1), heave (3, positive down) and pitch (5,
+/// positive bow up) of the frame advancing with the ship. SI: kg, kg·m, kg·m²; N·s/m, N·s,
+/// N·m·s. Diffraction forces per metre of wave amplitude, referred to the wave phase at G:
+/// F_j(t) = a·r(t)·Re(f_j e^{iψ_G(t)}), ψ_G = k X_G cos μ − ω t.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Hydrodynamics {
+    /// Added mass in surge (kg).
+    pub a11: f64,
+    /// Added mass in heave (kg).
+    pub a33: f64,
+    /// Heave–pitch coupling added mass (kg·m).
+    pub a35: f64,
+    /// Pitch–heave coupling added mass (kg·m).
+    pub a53: f64,
+    /// Added pitch inertia (kg·m²).
+    pub a55: f64,
+    /// Surge damping (N·s/m).
+    pub b11: f64,
+    /// Heave damping (N·s/m).
+    pub b33: f64,
+    /// Heave–pitch coupling damping (N·s).
+    pub b35: f64,
+    /// Pitch–heave coupling damping (N·s).
+    pub b53: f64,
+    /// Pitch damping (N·m·s).
+    pub b55: f64,
+    /// Surge diffraction force per metre of amplitude (N/m).
+    pub f1: Complex,
+    /// Heave diffraction force per metre of amplitude (N/m, positive down).
+    pub f3: Complex,
+    /// Pitch diffraction moment per metre of amplitude (N·m/m, positive bow up).
+    pub f5: Complex,
+}
+
+/// The heeling moment in time: `moment` (N·m, positive heels to starboard) from `t_on` to
+/// `t_off` (s; infinity for a step).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeelingSchedule {
+    /// Moment (N·m).
+    pub moment: f64,
+    /// Onset (s).
+    pub t_on: f64,
+    /// End (s).
+    pub t_off: f64,
+}
+
+impl HeelingSchedule {
+    /// No moment at all.
+    pub fn none() -> Self {
+        HeelingSchedule {
+            moment: 0.0,
+            t_on: f64::INFINITY,
+            t_off: f64::INFINITY,
+        }
+    }
+
+    /// Moment at time t (N·m). At the switching instants themselves the integrator never
+    /// evaluates (it stops exactly there and evaluates just inside each side).
+    #[inline]
+    pub fn at(&self, t: f64) -> f64 {
+        if t >= self.t_on && t < self.t_off {
+            self.moment
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Time constant of the surge speed controller (s): X_ctrl = −(m + A11)(Ẋ − V)/τ.
+pub const SURGE_CONTROL_TIME_S: f64 = 10.0;
+
+/// The loads acting at one instant, split by origin (for export and checks). Forces in
+/// N, Earth axes (Z down); moments in N·m: roll about the body x axis, pitch about Earth Y.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LoadBreakdown {
+    /// Hydrostatic + Froude–Krylov (pressure integral): surge, heave, roll, pitch.
+    pub pressure: [f64; 4],
+    /// Radiation damping terms −B·v (surge, heave, pitch); added-mass terms act through
+    /// the mass matrix.
+    pub radiation_damping: [f64; 3],
+    /// Diffraction (surge, heave, pitch).
+    pub diffraction: [f64; 3],
+    /// Roll damping moment.
+    pub roll_damping: f64,
+    /// Heeling moment.
+    pub heeling: f64,
+    /// Surge control force.
+    pub control: f64,
+}
+
+/// The equations of motion of one ship in one sea.
+#[derive(Clone, Debug)]
+pub struct Model<'a> {
+    /// The ship.
+    pub ship: &'a Ship,
+    /// The wave (None: still water).
+    pub wave: Option<RegularWave>,
+    /// Speed held by the controller (m/s).
+    pub speed: f64,
+    /// Linear roll damping α (1/s).
+    pub alpha: f64,
+    /// Quadratic roll damping β (1/rad).
+    pub beta: f64,
+    /// Radiation and diffraction.
+    pub hydro: Hydrodynamics,
+    /// Heeling moment in time.
+    pub heeling: HeelingSchedule,
+    ixx: f64,
+    surge_mass: f64,
+    hp_inverse: Matrix2<f64>,
+    rho_g: f64,
+    ws: Workspace,
+}
+
+impl<'a> Model<'a> {
+    /// Set up the equations. Panics never; a singular heave–pitch mass matrix cannot occur
+    /// with positive mass and inertia and a symmetric-dominant added mass (checked by the
+    /// caller's validation of the coefficients).
+    pub fn new(
+        ship: &'a Ship,
+        wave: Option<RegularWave>,
+        speed: f64,
+        (alpha, beta): (f64, f64),
+        hydro: Hydrodynamics,
+        heeling: HeelingSchedule,
+    ) -> Self {
+        let m = ship.mass;
+        let iy = m * ship.kyy * ship.kyy;
+        let mass = Matrix2::new(m + hydro.a33, hydro.a35, hydro.a53, iy + hydro.a55);
+        let hp_inverse = mass
+            .try_inverse()
+            .unwrap_or_else(|| Matrix2::new(1.0 / m, 0.0, 0.0, 1.0 / iy));
+        Model {
+            ship,
+            wave,
+            speed,
+            alpha,
+            beta,
+            hydro,
+            heeling,
+            ixx: m * ship.kxx * ship.kxx,
+            surge_mass: m + hydro.a11,
+            hp_inverse,
+            rho_g: ship.rho * ship.g,
+            ws: Workspace::default(),
+        }
+    }
+
+    /// Roll inertia in water I'x = m kxx² (kg·m²).
+    pub fn roll_inertia(&self) -> f64 {
+        self.ixx
+    }
+
+    /// All loads at time `t` (s) and state `y`.
+    pub fn loads(&mut self, t: f64, y: &[f64; N]) -> LoadBreakdown {
+        let pose = Pose {
+            x_g: y[X],
+            z_g: y[Z],
+            heel: y[PHI],
+            trim: y[THETA],
+        };
+        let l = match &self.wave {
+            Some(w) => pressure_loads(
+                &self.ship.body,
+                &pose,
+                &WaveAt { wave: w, t },
+                self.rho_g,
+                &mut self.ws,
+            ),
+            None => pressure_loads(
+                &self.ship.body,
+                &pose,
+                &StillWater,
+                self.rho_g,
+                &mut self.ws,
+            ),
+        };
+        let k = roll_moment(&l.moment, &pose);
+        let h = &self.hydro;
+        let du = y[VX] - self.speed;
+        let (vz, q) = (y[VZ], y[Q]);
+        let radiation_damping = [
+            -h.b11 * du,
+            -h.b33 * vz - h.b35 * q,
+            -h.b53 * vz - h.b55 * q,
+        ];
+        let diffraction = match &self.wave {
+            Some(w) if h.f1 != (0.0, 0.0) || h.f3 != (0.0, 0.0) || h.f5 != (0.0, 0.0) => {
+                let amp = w.amplitude * w.ramp(t);
+                let (s, c) = w.phase(y[X], 0.0, t).sin_cos();
+                let re = |f: Complex| amp * (f.0 * c - f.1 * s);
+                [re(h.f1), re(h.f3), re(h.f5)]
+            }
+            _ => [0.0; 3],
+        };
+        let p = y[P];
+        LoadBreakdown {
+            pressure: [l.force.x, l.force.z, k, l.moment.y],
+            radiation_damping,
+            diffraction,
+            roll_damping: -self.ixx * (2.0 * self.alpha * p + self.beta * p.abs() * p),
+            heeling: self.heeling.at(t),
+            control: -self.surge_mass * du / SURGE_CONTROL_TIME_S,
+        }
+    }
+}
+
+impl System<N> for Model<'_> {
+    fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        let f = self.loads(t, y);
+        let m = self.ship.mass;
+        dy[X] = y[VX];
+        dy[Z] = y[VZ];
+        dy[PHI] = y[P];
+        dy[THETA] = y[Q];
+        dy[VX] = (f.pressure[0] + f.radiation_damping[0] + f.diffraction[0] + f.control)
+            / self.surge_mass;
+        let rhs = Vector2::new(
+            m * self.ship.g + f.pressure[1] + f.radiation_damping[1] + f.diffraction[1],
+            f.pressure[3] + f.radiation_damping[2] + f.diffraction[2],
+        );
+        let acc = self.hp_inverse * rhs;
+        dy[VZ] = acc[0];
+        dy[Q] = acc[1];
+        dy[P] = (f.pressure[2] + f.roll_damping + f.heeling) / self.ixx;
+    }
+}

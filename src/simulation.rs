@@ -1,0 +1,442 @@
+//! Running the time-domain model: resolve a scenario into a [`Case`] (ship, still-water
+//! stability, the sized heeling lever, wave, hydrodynamic coefficients, start state), run the
+//! start-up in waves once ([`settle`]), find the onset time at which the crest is at the
+//! chosen position along the hull, and run the response with the moment on ([`respond`]),
+//! measuring the dynamic angle (first peak), the largest roll, the mean roll it settles
+//! around, and capsize. A sweep shares one start-up across all crest positions: each branches
+//! from the stored dense output at its own onset.
+//!
+//! Start-up in waves: the wave is ramped in over [`RAMP_PERIODS`] encounter periods and the
+//! motions get [`SETTLE_PERIODS`] more before the moment may start, so that the heave and pitch
+//! transients (damped by the radiation damping, about 1 % left after three periods at the
+//! damping ratios of 0.2–0.3 typical of heave and pitch) have died out. With
+//! `hydrodynamics: none` there is no radiation damping: the ramp keeps the transients small
+//! but they do not decay, and the result says so in its notes.
+//! Depends on: `dynamics`, `integrate`, `hydrostatics`, `scenario`, `waves`, `ship`.
+
+use crate::dynamics::{HeelingSchedule, Hydrodynamics, Model, N, P, PHI, THETA, VX, X, Z};
+use crate::hydrostatics::{self, Heeling, Stability};
+use crate::integrate::{find_crossing, integrate, Control, DenseSegment, Options, Stats};
+use crate::scenario::{MomentShape, Scenario};
+use crate::ship::Ship;
+use crate::waves::RegularWave;
+use crate::{Error, Result};
+use std::f64::consts::PI;
+
+/// Encounter periods over which the wave is ramped in.
+pub const RAMP_PERIODS: f64 = 3.0;
+/// Encounter periods after the ramp before the moment may start.
+pub const SETTLE_PERIODS: f64 = 3.0;
+/// Still-water lead time before the moment (s), so the plots show the ship at rest first.
+pub const STILL_WATER_LEAD_S: f64 = 5.0;
+/// Interval of the recorded time series (s).
+pub const OUTPUT_INTERVAL_S: f64 = 0.2;
+
+/// A scenario resolved into everything the time domain needs; reusable across crest positions.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// The ship.
+    pub ship: Ship,
+    /// Still-water stability (GZ spline, vanishing angle, upright equilibrium).
+    pub stability: Stability,
+    /// The heeling lever and its still-water angles.
+    pub heeling: Heeling,
+    /// The wave, ramp included (None: still water).
+    pub wave: Option<RegularWave>,
+    /// Speed (m/s).
+    pub speed: f64,
+    /// Roll damping (α 1/s, β 1/rad).
+    pub damping: (f64, f64),
+    /// Radiation and diffraction coefficients.
+    pub hydro: Hydrodynamics,
+    /// Where the coefficients come from.
+    pub hydro_method: String,
+    /// Step or pulse.
+    pub shape: MomentShape,
+    /// Pulse length in natural roll periods.
+    pub pulse_roll_periods: f64,
+    /// Natural roll period 2π kxx/√(g GM) (s).
+    pub roll_period: f64,
+    /// Encounter frequency (rad/s; 0 in still water).
+    pub omega_e: f64,
+    /// End of the start-up, the earliest onset (s).
+    pub t_settle: f64,
+    /// Response duration after the onset (s).
+    pub duration: f64,
+    /// Integrator options.
+    pub options: Options,
+    /// Start state (equilibrium, with the initial heel).
+    pub y0: [f64; N],
+    /// Depth of G at the upright equilibrium (m).
+    pub z_g0: f64,
+    /// Roll angle (rad) at which the run counts as a capsize: the still-water vanishing
+    /// angle, or 90° if that is larger or absent.
+    pub capsize_angle: f64,
+    /// What was assumed or left out.
+    pub notes: Vec<String>,
+}
+
+/// Coefficients for the scenario's `hydrodynamics` field.
+pub type CoefficientSource<'a> = &'a dyn Fn(&Ship, &Scenario) -> Result<(Hydrodynamics, String)>;
+
+impl Case {
+    /// Resolve a scenario (the ship already loaded); `coefficients` supplies the radiation
+    /// and diffraction terms for the scenario's `hydrodynamics` choice.
+    pub fn new(
+        scenario: &Scenario,
+        ship: Ship,
+        mut notes: Vec<String>,
+        coefficients: CoefficientSource,
+    ) -> Result<Case> {
+        let stability = hydrostatics::stability(&ship)?;
+        let spec = crate::api::lever_spec(scenario)?;
+        let heeling = hydrostatics::heeling(&ship, &stability, spec)?;
+        let g = ship.g;
+        let speed = scenario.speed_m_s;
+        let (wave, omega_e) = match &scenario.wave {
+            None => (None, 0.0),
+            Some(w) => {
+                let height = w.height(g);
+                let base = RegularWave::new(height, w.omega_rad_s, w.heading_deg.to_radians(), g);
+                let we = base.encounter_frequency(speed);
+                if we < 0.02 {
+                    return Err(Error::field(
+                        "speed_m_s",
+                        speed,
+                        format!(
+                            "rides the wave: encounter frequency {we:.4} rad/s, so the crest never moves along the hull (wave celerity {:.2} m/s)",
+                            g / w.omega_rad_s
+                        ),
+                    ));
+                }
+                let te = 2.0 * PI / we;
+                (Some(base.with_ramp(0.0, RAMP_PERIODS * te)), we)
+            }
+        };
+        let (hydro, hydro_method) = coefficients(&ship, scenario)?;
+        if scenario.hydrodynamics == "none" && wave.is_some() {
+            notes.push("hydrodynamics none: no radiation damping or added mass, no diffraction; heave and pitch start-up transients are kept small by the ramp but do not decay".into());
+        }
+        let damping = scenario.damping_of(&ship.hull);
+        let gm = stability.gm;
+        if gm <= 0.0 {
+            return Err(Error::Loading(format!(
+                "GMt = {gm:.3} m is not positive: the ship is unstable upright"
+            )));
+        }
+        let roll_period = 2.0 * PI * ship.kxx / (g * gm).sqrt();
+        let t_settle = match wave {
+            Some(_) => (RAMP_PERIODS + SETTLE_PERIODS) * 2.0 * PI / omega_e,
+            None => STILL_WATER_LEAD_S,
+        };
+        let options = Options {
+            rtol: scenario.solver.rtol,
+            atol: scenario.solver.atol,
+            ..Options::default()
+        };
+        options.validate().map_err(Error::from)?;
+        let up = stability.upright;
+        let y0 = [
+            0.0,
+            up.z_g,
+            scenario.initial_heel_deg.to_radians(),
+            up.trim,
+            speed,
+            0.0,
+            0.0,
+            0.0,
+        ];
+        let capsize_angle = stability.vanishing.unwrap_or(PI / 2.0).min(PI / 2.0);
+        Ok(Case {
+            stability,
+            heeling,
+            wave,
+            speed,
+            damping,
+            hydro,
+            hydro_method,
+            shape: scenario.heeling.shape,
+            pulse_roll_periods: scenario.heeling.pulse_roll_periods,
+            roll_period,
+            omega_e,
+            t_settle,
+            duration: scenario.duration_s,
+            options,
+            y0,
+            z_g0: up.z_g,
+            capsize_angle,
+            notes,
+            ship,
+        })
+    }
+
+    /// The heeling moment (N·m).
+    pub fn moment(&self) -> f64 {
+        self.ship.weight() * self.heeling.lever_m
+    }
+
+    /// The model with a given heeling schedule.
+    pub fn model(&self, heeling: HeelingSchedule) -> Model<'_> {
+        Model::new(
+            &self.ship,
+            self.wave,
+            self.speed,
+            self.damping,
+            self.hydro,
+            heeling,
+        )
+    }
+
+    /// The schedule for an onset at `t_on` (s).
+    pub fn schedule(&self, t_on: f64) -> HeelingSchedule {
+        let t_off = match self.shape {
+            MomentShape::Step => f64::INFINITY,
+            MomentShape::Pulse => t_on + self.pulse_roll_periods * self.roll_period,
+        };
+        HeelingSchedule {
+            moment: self.moment(),
+            t_on,
+            t_off,
+        }
+    }
+
+    /// Hull x (m) of the crest position c (x/Lpp from the AP).
+    pub fn crest_x(&self, c: f64) -> f64 {
+        self.ship.hull.ap_x_m + c * self.ship.hull.lpp_m
+    }
+
+    /// Wave phase (rad) at the hull point x (m) at time t and state y.
+    pub fn phase_at(&self, wave: &RegularWave, x_hull: f64, t: f64, y: &[f64; N]) -> f64 {
+        let x_earth = y[X] + (x_hull - self.ship.lcg) * y[THETA].cos();
+        wave.phase(x_earth, 0.0, t)
+    }
+}
+
+/// The shared start-up: dense output from t = 0 until every crest position has had its onset.
+#[derive(Clone, Debug)]
+pub struct Settled {
+    /// Accepted steps, in time order.
+    pub segments: Vec<DenseSegment<N>>,
+    /// Integrator statistics of the start-up.
+    pub stats: Stats,
+}
+
+impl Settled {
+    /// State at time t (s) from the dense output (t within the start-up).
+    pub fn state_at(&self, t: f64) -> [f64; N] {
+        let i = self
+            .segments
+            .partition_point(|s| s.t1 < t)
+            .min(self.segments.len() - 1);
+        self.segments[i].as_step().interpolate(t)
+    }
+}
+
+/// Run the start-up without a moment, from 0 to the end of the onset window (one encounter
+/// period and a bit after `t_settle`; in still water, to `t_settle`).
+pub fn settle(case: &Case) -> Result<Settled> {
+    let mut model = case.model(HeelingSchedule::none());
+    let t_end = match case.wave {
+        Some(_) => case.t_settle + 1.25 * 2.0 * PI / case.omega_e,
+        None => case.t_settle,
+    };
+    let mut segments = Vec::new();
+    let out = integrate(&mut model, 0.0, case.y0, t_end, &[], &case.options, |s| {
+        segments.push(s.to_segment());
+        Control::Continue
+    })?;
+    Ok(Settled {
+        segments,
+        stats: out.stats,
+    })
+}
+
+/// Onset time (s): the first time at or after `t_settle` at which the crest is at position c
+/// along the hull (from the ship's actual position in the start-up); `t_settle` in still water.
+pub fn onset_time(case: &Case, settled: &Settled, c: f64) -> Result<f64> {
+    let Some(wave) = case.wave else {
+        return Ok(case.t_settle);
+    };
+    let x = case.crest_x(c);
+    let y_s = settled.state_at(case.t_settle);
+    let psi_s = case.phase_at(&wave, x, case.t_settle, &y_s);
+    // The phase falls when ω > k V cos μ (the usual case) and rises when the ship outruns
+    // the waves; the crest is where it passes a multiple of 2π.
+    let falling = wave.omega - wave.k * case.speed * wave.heading.cos() > 0.0;
+    let target = if falling {
+        2.0 * PI * (psi_s / (2.0 * PI)).floor()
+    } else {
+        2.0 * PI * (psi_s / (2.0 * PI)).ceil()
+    };
+    if (psi_s - target).abs() < 1e-12 {
+        return Ok(case.t_settle);
+    }
+    let start = settled.segments.partition_point(|s| s.t1 <= case.t_settle);
+    for seg in &settled.segments[start..] {
+        let step = seg.as_step();
+        let g = |t: f64, y: &[f64; N]| case.phase_at(&wave, x, t, y) - target;
+        let g1 = g(seg.t1, &seg.y1);
+        let crossed = if falling { g1 <= 0.0 } else { g1 >= 0.0 };
+        if crossed {
+            if seg.t0 < case.t_settle {
+                // The segment straddles t_settle: search from t_settle on.
+                let (mut a, mut b) = (case.t_settle, seg.t1);
+                for _ in 0..80 {
+                    let m = 0.5 * (a + b);
+                    let gm = g(m, &step.interpolate(m));
+                    if (gm > 0.0) == falling {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                return Ok(0.5 * (a + b));
+            }
+            return Ok(find_crossing(&step, g).unwrap_or(seg.t1));
+        }
+    }
+    Err(Error::NoConvergence(format!(
+        "the crest did not reach x/Lpp = {c} within the start-up window"
+    )))
+}
+
+/// What one response run measured.
+#[derive(Clone, Debug, Default)]
+pub struct Response {
+    /// Onset of the moment (s).
+    pub t_on: f64,
+    /// First roll peak after the onset in the direction of the moment (rad), and its time (s).
+    pub dynamic_angle: Option<(f64, f64)>,
+    /// Largest |roll| after the onset (rad).
+    pub max_roll: f64,
+    /// Mean roll over the second half of the response (rad).
+    pub mean_roll: f64,
+    /// Capsize: time (s) and roll angle (rad) when the roll passed the capsize angle.
+    pub capsize: Option<(f64, f64)>,
+    /// Recorded samples (t, state, heeling moment N·m), when asked for.
+    pub samples: Vec<(f64, [f64; N], f64)>,
+    /// Integrator statistics of the response.
+    pub stats: Stats,
+}
+
+/// Run the response from the state `y_on` at the onset `t_on` for the case's duration.
+/// `first_swing_only` stops as soon as the dynamic angle is known; `record` keeps samples
+/// every [`OUTPUT_INTERVAL_S`].
+pub fn respond(
+    case: &Case,
+    t_on: f64,
+    y_on: [f64; N],
+    record: bool,
+    first_swing_only: bool,
+) -> Result<Response> {
+    let schedule = case.schedule(t_on);
+    let sign = if schedule.moment >= 0.0 { 1.0 } else { -1.0 };
+    let mut model = case.model(schedule);
+    let t_end = t_on + case.duration;
+    let stops: Vec<f64> = [schedule.t_off]
+        .into_iter()
+        .filter(|t| t.is_finite() && *t < t_end)
+        .collect();
+    let mut r = Response {
+        t_on,
+        ..Response::default()
+    };
+    let mut next_sample = t_on;
+    let half = t_on + 0.5 * case.duration;
+    let (mut mean_acc, mut mean_t, mut last_phi) = (0.0, 0.0, (t_on, y_on[PHI]));
+    if y_on[PHI].abs() > r.max_roll {
+        r.max_roll = y_on[PHI].abs();
+    }
+    let cap = case.capsize_angle;
+    let out = integrate(&mut model, t_on, y_on, t_end, &stops, &case.options, |s| {
+        // Peaks: zero crossings of the roll rate.
+        if let Some(tc) = find_crossing(s, |_, y| y[P]) {
+            let y = s.interpolate(tc);
+            r.max_roll = r.max_roll.max(y[PHI].abs());
+            // First peak in the direction of the moment: the rate turns from +sign to −sign.
+            let before = s.interpolate_component(s.t0 + 0.5 * (tc - s.t0), P);
+            if r.dynamic_angle.is_none() && before * sign > 0.0 {
+                r.dynamic_angle = Some((y[PHI] * sign, tc));
+            }
+        }
+        r.max_roll = r.max_roll.max(s.y1[PHI].abs());
+        if s.y1[PHI].abs() > cap {
+            let tc = find_crossing(s, |_, y| y[PHI].abs() - cap).unwrap_or(s.t1);
+            r.capsize = Some((tc, s.interpolate_component(tc, PHI)));
+        }
+        if record {
+            while next_sample <= s.t1 {
+                let y = s.interpolate(next_sample);
+                r.samples.push((next_sample, y, schedule.at(next_sample)));
+                next_sample += OUTPUT_INTERVAL_S;
+            }
+        }
+        // Mean roll over the second half (trapezoid on the step ends).
+        if s.t1 > half {
+            let t0 = last_phi.0.max(half);
+            let phi0 = if last_phi.0 >= half {
+                last_phi.1
+            } else {
+                s.interpolate_component(half, PHI)
+            };
+            mean_acc += 0.5 * (phi0 + s.y1[PHI]) * (s.t1 - t0);
+            mean_t += s.t1 - t0;
+        }
+        last_phi = (s.t1, s.y1[PHI]);
+        if r.capsize.is_some() || (first_swing_only && r.dynamic_angle.is_some()) {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    })?;
+    r.mean_roll = if mean_t > 0.0 {
+        mean_acc / mean_t
+    } else {
+        f64::NAN
+    };
+    r.stats = out.stats;
+    Ok(r)
+}
+
+/// Samples of the start-up from 0 to `t_on` every [`OUTPUT_INTERVAL_S`].
+pub fn startup_samples(settled: &Settled, t_on: f64) -> Vec<(f64, [f64; N], f64)> {
+    let mut out = Vec::new();
+    let mut t = 0.0;
+    while t < t_on - 1e-9 {
+        out.push((t, settled.state_at(t), 0.0));
+        t += OUTPUT_INTERVAL_S;
+    }
+    out
+}
+
+/// Wave elevation (m) along the hull at time t and state y: (hull x, ζ) at `n` points from
+/// the AP to the FP.
+pub fn wave_profile(case: &Case, t: f64, y: &[f64; N], n: usize) -> Vec<(f64, f64)> {
+    let Some(w) = case.wave else {
+        return Vec::new();
+    };
+    (0..n)
+        .map(|i| {
+            let x = case.crest_x(i as f64 / (n - 1) as f64);
+            let xe = y[X] + (x - case.ship.lcg) * y[THETA].cos();
+            (x, w.elevation(xe, 0.0, t))
+        })
+        .collect()
+}
+
+/// Convert a sample to the output series values: surge (m, X − V t), heave (m, up positive
+/// from the upright equilibrium), roll (deg), pitch (deg, bow up), their rates, lever (m).
+pub fn series_row(case: &Case, (t, y, moment): &(f64, [f64; N], f64)) -> [f64; 10] {
+    [
+        *t,
+        y[X] - case.speed * t,
+        -(y[Z] - case.z_g0),
+        y[PHI].to_degrees(),
+        y[THETA].to_degrees(),
+        y[VX] - case.speed,
+        -y[crate::dynamics::VZ],
+        y[P].to_degrees(),
+        y[crate::dynamics::Q].to_degrees(),
+        moment / case.ship.weight(),
+    ]
+}
