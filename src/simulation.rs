@@ -313,6 +313,8 @@ pub struct Response {
     pub mean_roll: f64,
     /// Capsize: time (s) and roll angle (rad) when the roll passed the capsize angle.
     pub capsize: Option<(f64, f64)>,
+    /// Every roll extremum after the onset: (time s, roll rad), peaks and troughs.
+    pub extrema: Vec<(f64, f64)>,
     /// Recorded samples (t, state, heeling moment N·m), when asked for.
     pub samples: Vec<(f64, [f64; N], f64)>,
     /// Integrator statistics of the response.
@@ -353,9 +355,12 @@ pub fn respond(
         if let Some(tc) = find_crossing(s, |_, y| y[P]) {
             let y = s.interpolate(tc);
             r.max_roll = r.max_roll.max(y[PHI].abs());
+            r.extrema.push((tc, y[PHI]));
             // First peak in the direction of the moment: the rate turns from +sign to −sign.
             let before = s.interpolate_component(s.t0 + 0.5 * (tc - s.t0), P);
-            if r.dynamic_angle.is_none() && before * sign > 0.0 {
+            // A real swing, not round-off around the onset state: at least 0.01° past it.
+            let moved = (y[PHI] - y_on[PHI]) * sign > 1e-4;
+            if r.dynamic_angle.is_none() && before * sign > 0.0 && moved {
                 r.dynamic_angle = Some((y[PHI] * sign, tc));
             }
         }

@@ -70,6 +70,72 @@ pub fn heeling(scenario: JsValue) -> Result<JsValue, JsValue> {
     to_js(&api::heeling(&s, None).map_err(js_error)?)
 }
 
+/// `simulate(scenario)`: the time-domain run (dynamic angle, max roll, series, …).
+#[wasm_bindgen]
+pub fn simulate(scenario: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    to_js(&api::simulate(&s, None).map_err(js_error)?)
+}
+
+/// `sweep(scenario, options, onProgress)`: dynamic angle against crest position; options
+/// `{from, to, step, full}` (x/Lpp; default 0:1:0.05, full runs); `onProgress(done, total)`
+/// is called after each position when given.
+#[wasm_bindgen]
+pub fn sweep(
+    scenario: JsValue,
+    options: JsValue,
+    on_progress: Option<js_sys::Function>,
+) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let o: api::SweepRequest = options_from(options, "sweep options")?;
+    let mut progress = |done: usize, total: usize| {
+        if let Some(f) = &on_progress {
+            let _ = f.call2(
+                &JsValue::NULL,
+                &JsValue::from(done as u32),
+                &JsValue::from(total as u32),
+            );
+        }
+    };
+    to_js(&api::sweep(&s, &o, None, &mut progress).map_err(js_error)?)
+}
+
+/// `sweepPositions(scenario, positions, full, onProgress)`: the sweep at an explicit list of
+/// crest positions (what one Web Worker of the page's pool runs).
+#[wasm_bindgen(js_name = sweepPositions)]
+pub fn sweep_positions(
+    scenario: JsValue,
+    positions: Vec<f64>,
+    full: bool,
+    on_progress: Option<js_sys::Function>,
+) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    for &c in &positions {
+        if !(c.is_finite() && (0.0..=1.0).contains(&c)) {
+            return Err(js_error(crate::Error::field(
+                "crest_position",
+                c,
+                "must be in [0, 1] (x/Lpp)",
+            )));
+        }
+    }
+    let case = api::case(&s, None).map_err(js_error)?;
+    let settled = crate::simulation::settle(&case).map_err(js_error)?;
+    let mut progress = |done: usize, total: usize| {
+        if let Some(f) = &on_progress {
+            let _ = f.call2(
+                &JsValue::NULL,
+                &JsValue::from(done as u32),
+                &JsValue::from(total as u32),
+            );
+        }
+    };
+    to_js(
+        &api::sweep_positions(&case, &settled, &positions, full, &mut progress)
+            .map_err(js_error)?,
+    )
+}
+
 /// The default scenario with every field spelt out (for the page's form).
 #[wasm_bindgen(js_name = defaultScenario)]
 pub fn default_scenario() -> Result<JsValue, JsValue> {

@@ -1,0 +1,208 @@
+//! The time-domain model against the statics and analytic oscillators: still-water step
+//! response (paper: overshoot slightly under 30°, settling at 15°), energy balance with
+//! damping off, roll decay period and logarithmic decrement, convergence in tolerance and
+//! panels, and the refusal of bad scenarios. Runs natively and in `wasm-pack test --node`.
+
+use heelwave::api;
+use heelwave::scenario::Scenario;
+use heelwave::simulation::{onset_time, respond, settle};
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn scenario(json: &str) -> Scenario {
+    Scenario::from_json(json).unwrap()
+}
+
+#[test]
+fn still_water_step_of_half_a_metre() {
+    let out = api::simulate(
+        &scenario(r#"{"hydrodynamics":"none","heeling":{"lever_m":0.5}}"#),
+        None,
+    )
+    .unwrap();
+    let dy = out.dynamic_angle_deg.unwrap();
+    // Paper: "peak overshoot is slightly below 30°" with the actual damping. The damping of
+    // Table 1 (α 0.0085 1/s plus the quadratic β 0.1237, equivalent to α ≈ 0.009 at this
+    // amplitude) takes about 1.2° off the undamped 29.8° over the first half period.
+    assert!((28.5..30.0).contains(&dy), "dynamic angle {dy}");
+    assert!(
+        (out.mean_roll_deg - 15.0).abs() <= 1.0,
+        "settles at {}",
+        out.mean_roll_deg
+    );
+    assert!(!out.capsized);
+    assert!((out.static_angle_deg.unwrap() - 15.0).abs() <= 1.0);
+}
+
+#[test]
+fn undamped_first_peak_is_the_energy_balance_angle() {
+    let s = scenario(
+        r#"{"hydrodynamics":"none","heeling":{"lever_m":0.5},"damping":{"alpha_per_s":0,"beta_per_rad":0}}"#,
+    );
+    let out = api::simulate(&s, None).unwrap();
+    let dy = out.dynamic_angle_deg.unwrap();
+    let eb = out.energy_balance_dynamic_angle_deg.unwrap();
+    // The statics (GZ curve, energy balance) and the integrator agree; what is left is the
+    // energy the heave and pitch take (the ship sinks and trims as it heels).
+    assert!(
+        (dy - eb).abs() < 0.3,
+        "first peak {dy} vs energy balance {eb}"
+    );
+}
+
+fn decay(alpha: f64, beta: f64) -> (Vec<(f64, f64)>, f64, f64) {
+    let s = scenario(&format!(
+        r#"{{"hydrodynamics":"none","heeling":{{"lever_m":0}},"initial_heel_deg":10,"duration_s":60,
+            "damping":{{"alpha_per_s":{alpha},"beta_per_rad":{beta}}},"solver":{{"rtol":1e-8,"atol":1e-10}}}}"#
+    ));
+    let case = api::case(&s, None).unwrap();
+    let settled = settle(&case).unwrap();
+    let t_on = onset_time(&case, &settled, 0.5).unwrap();
+    let r = respond(&case, t_on, settled.state_at(t_on), false, false).unwrap();
+    let peaks: Vec<(f64, f64)> = r.extrema.iter().copied().filter(|e| e.1 > 0.0).collect();
+    (peaks, case.roll_period, case.stability.gm)
+}
+
+#[test]
+fn roll_decay_period_and_logarithmic_decrement() {
+    let alpha = 0.0085;
+    let (peaks, t_linear, _) = decay(alpha, 0.0);
+    assert!(peaks.len() >= 4, "{peaks:?}");
+    let periods: Vec<f64> = peaks.windows(2).map(|w| w[1].0 - w[0].0).collect();
+    let t_d = periods.iter().sum::<f64>() / periods.len() as f64;
+    // 2π kxx/√(g GM): the small-amplitude period of the tool's own GM; at 10° the GZ curve's
+    // stiffening (the ½ BM tan²φ term) shortens it by about 1 %.
+    assert!(
+        (t_d - t_linear).abs() / t_linear < 0.03,
+        "period {t_d} vs {t_linear}"
+    );
+    // Linear damping only: the peaks decay as exp(−α t). Heave and pitch (undamped with
+    // `hydrodynamics: none`) trade a little energy with the roll from one swing to the next
+    // (single-swing decrements scatter by ±8 %), so the decrement is the least-squares slope
+    // of ln φ over all the peaks, as a decay test is analysed.
+    let n = peaks.len() as f64;
+    let (st, sl) = peaks
+        .iter()
+        .fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1.ln()));
+    let (mt, ml) = (st / n, sl / n);
+    let num: f64 = peaks.iter().map(|p| (p.0 - mt) * (p.1.ln() - ml)).sum();
+    let den: f64 = peaks.iter().map(|p| (p.0 - mt).powi(2)).sum();
+    let a = -num / den;
+    assert!(
+        (a - alpha).abs() / alpha < 0.02,
+        "decrement gives α = {a} vs {alpha}"
+    );
+}
+
+#[test]
+fn quadratic_damping_decays_faster_at_large_amplitude() {
+    let (lin, _, _) = decay(0.0085, 0.0);
+    let (quad, _, _) = decay(0.0085, 0.1237);
+    assert!(quad[1].1 < lin[1].1 && quad[3].1 < lin[3].1);
+}
+
+#[test]
+fn results_converge_in_tolerance_and_panels() {
+    let base = r#""hydrodynamics":"none","heeling":{"lever_m":0.5},"duration_s":30"#;
+    let dy = |extra: &str| {
+        let s = scenario(&format!("{{{base}{extra}}}"));
+        api::simulate(&s, None).unwrap().dynamic_angle_deg.unwrap()
+    };
+    let d0 = dy("");
+    let d_tol = dy(r#","solver":{"rtol":5e-7,"atol":5e-9}"#);
+    let d_mesh = dy(r#","mesh":"medium""#);
+    assert!((d0 - d_tol).abs() < 0.2, "tolerance: {d0} vs {d_tol}");
+    assert!((d0 - d_mesh).abs() < 0.2, "panels: {d0} vs {d_mesh}");
+}
+
+#[test]
+fn head_sea_run_is_periodic_at_the_encounter_frequency_before_the_moment() {
+    let s = scenario(
+        r#"{"hydrodynamics":"none","wave":{"omega_rad_s":0.6283,"steepness":0.02,"heading_deg":180},"duration_s":20}"#,
+    );
+    let out = api::simulate(&s, None).unwrap();
+    assert!((out.encounter_frequency_rad_s - 0.6283).abs() < 1e-12);
+    assert!(out.t_moment_s >= out.settle_time_s);
+    // The roll is exactly zero before the moment (symmetric hull, head sea).
+    let i_on = out
+        .series
+        .t_s
+        .iter()
+        .position(|&t| t >= out.t_moment_s)
+        .unwrap();
+    // Round-off seeds it; at ω_e ≈ ω_roll (a Mathieu instability region) it may grow, but
+    // stays negligible over the start-up.
+    assert!(out.series.roll_deg[..i_on].iter().all(|r| r.abs() < 1e-2));
+    assert!(out.dynamic_angle_deg.unwrap() > 20.0);
+}
+
+#[test]
+fn crest_is_where_it_was_asked_at_the_onset() {
+    for (heading, speed) in [(180.0, 0.0), (0.0, 7.8), (180.0, 7.8)] {
+        for c in [0.0, 0.3, 0.494, 0.9] {
+            let s = scenario(&format!(
+                r#"{{"hydrodynamics":"none","speed_m_s":{speed},"wave":{{"omega_rad_s":0.6283,"steepness":0.02,"heading_deg":{heading}}},
+                   "heeling":{{"crest_position":{c}}},"duration_s":5}}"#
+            ));
+            let out = api::simulate(&s, None).unwrap();
+            let p = &out.wave_profile;
+            // The profile has 41 points from AP to FP; the crest is at c·Lpp, so the point
+            // nearest it is within one spacing of the profile's maximum.
+            let (imax, _) =
+                p.elevation_m
+                    .iter()
+                    .enumerate()
+                    .fold(
+                        (0, f64::NEG_INFINITY),
+                        |a, (i, &e)| if e > a.1 { (i, e) } else { a },
+                    );
+            let x_max = p.x_m[imax];
+            let spacing = p.x_m[1] - p.x_m[0];
+            assert!(
+                (x_max - c * 142.0).abs() <= spacing + 1e-6,
+                "heading {heading} speed {speed} c {c}: crest at {x_max}"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_scenarios_are_refused_before_running() {
+    for (json, needle) in [
+        (r#"{"wave":{"omega_rad_s":-0.5}}"#, "wave.omega_rad_s"),
+        (
+            r#"{"wave":{"omega_rad_s":0.6283,"steepness":0.15}}"#,
+            "breaking limit",
+        ),
+        (
+            r#"{"wave":{"omega_rad_s":0.6283,"height_m":40}}"#,
+            "breaking limit",
+        ),
+        (r#"{"duration_s":0}"#, "duration_s"),
+        (
+            r#"{"heeling":{"crest_position":-0.1}}"#,
+            "heeling.crest_position",
+        ),
+        (
+            r#"{"heeling":{"crest_position":1.01}}"#,
+            "heeling.crest_position",
+        ),
+        (r#"{"speed_m_s":null}"#, "scenario"),
+        (
+            r#"{"wave":{"omega_rad_s":0.6283,"heading_deg":90}}"#,
+            "wave.heading_deg",
+        ),
+        (r#"{"solver":{"rtol":0}}"#, "solver.rtol"),
+        (
+            r#"{"hydrodynamics":"none","speed_m_s":15.61,"wave":{"omega_rad_s":0.6283,"heading_deg":0}}"#,
+            "rides the wave",
+        ),
+    ] {
+        let err = Scenario::from_json(json)
+            .and_then(|s| api::simulate(&s, None).map(|_| ()))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(needle), "{json}: `{err}` lacks `{needle}`");
+    }
+}
