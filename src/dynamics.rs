@@ -17,7 +17,7 @@
 
 use crate::hydrostatics::roll_moment;
 use crate::integrate::System;
-use crate::pressure::{pressure_loads, Pose, StillWater, WaveAt, Workspace};
+use crate::pressure::{pressure_loads, wave_loads, Pose, StillWater, Workspace};
 use crate::ship::Ship;
 use crate::waves::RegularWave;
 use nalgebra::{Matrix2, Vector2};
@@ -207,13 +207,7 @@ impl<'a> Model<'a> {
             trim: y[THETA],
         };
         let l = match &self.wave {
-            Some(w) => pressure_loads(
-                &self.ship.body,
-                &pose,
-                &WaveAt { wave: w, t },
-                self.rho_g,
-                &mut self.ws,
-            ),
+            Some(w) => wave_loads(&self.ship.body, &pose, w, t, self.rho_g, &mut self.ws),
             None => pressure_loads(
                 &self.ship.body,
                 &pose,

@@ -54,6 +54,10 @@ pub struct BodyMesh {
     pub vertices: Vec<Vector3<f64>>,
     /// Triangles, counter-clockwise from outside (outward normals).
     pub triangles: Vec<[u32; 3]>,
+    /// Unique edges (vertex pairs), for the shared edge-midpoint pressures of [`wave_loads`].
+    pub edges: Vec<[u32; 2]>,
+    /// For each triangle, the edges (a,b), (b,c), (c,a) as indices into `edges`.
+    pub triangle_edges: Vec<[u32; 3]>,
 }
 
 impl BodyMesh {
@@ -70,7 +74,32 @@ impl BodyMesh {
             // right-handed: mirroring z reverses the winding, so swap two corners to keep
             // the normals outward.
             triangles: mesh.triangles.iter().map(|t| [t[0], t[2], t[1]]).collect(),
+            edges: Vec::new(),
+            triangle_edges: Vec::new(),
         }
+        .with_edges()
+    }
+
+    /// Build the edge tables.
+    fn with_edges(mut self) -> Self {
+        let mut index = std::collections::HashMap::with_capacity(self.triangles.len() * 3 / 2);
+        let mut edges = Vec::new();
+        let mut te = Vec::with_capacity(self.triangles.len());
+        for t in &self.triangles {
+            let mut e3 = [0u32; 3];
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let key = (a.min(b), a.max(b));
+                e3[k] = *index.entry(key).or_insert_with(|| {
+                    edges.push([key.0, key.1]);
+                    (edges.len() - 1) as u32
+                });
+            }
+            te.push(e3);
+        }
+        self.edges = edges;
+        self.triangle_edges = te;
+        self
     }
 }
 
@@ -123,6 +152,12 @@ impl FreeSurface for WaveAt<'_> {
 pub struct Workspace {
     earth: Vec<Vector3<f64>>,
     depth: Vec<f64>,
+    /// Per vertex: cos and sin of half the wave phase, and e^{−k Z/2}.
+    half_cos: Vec<f64>,
+    half_sin: Vec<f64>,
+    half_exp: Vec<f64>,
+    /// Per edge: pressure head at the midpoint (valid where both ends are wet).
+    edge_head: Vec<f64>,
 }
 
 /// Place every vertex in the Earth frame and compute its depth below the surface, then call
@@ -273,6 +308,115 @@ pub fn immersed(mesh: &BodyMesh, pose: &Pose, ws: &mut Workspace) -> Immersed {
         waterplane_area: awp,
         flotation,
         waterplane_moments: [ixx, iyy, ixy],
+        wetted_area: area,
+    }
+}
+
+/// The pressure integral in a regular wave, arranged for speed and equal to
+/// [`pressure_loads`] with [`WaveAt`] to round-off (a test holds them to 1e-10): the same
+/// clipping and the same edge-midpoint rule, but
+/// - the transcendental functions are evaluated once per vertex (cos and sin of half the
+///   wave phase, e^{−kZ/2}) and once per wet edge (e^{−kζ} at its midpoint); the midpoint's
+///   elevation follows from the half-angle product cos((φa+φb)/2) = c_a c_b − s_a s_b, since
+///   the phase is linear along the edge, and e^{−k Z_m} = e^{−k Z_a/2} e^{−k Z_b/2};
+/// - each edge's midpoint pressure is computed once and shared by its two triangles;
+/// - dry triangles cost three comparisons; only the few cut by the surface are clipped and
+///   integrated with the general rule.
+///
+/// No allocation once the workspace has grown to the mesh.
+pub fn wave_loads(
+    mesh: &BodyMesh,
+    pose: &Pose,
+    wave: &RegularWave,
+    t: f64,
+    rho_g: f64,
+    ws: &mut Workspace,
+) -> Loads {
+    let r = pose.rotation();
+    let g = pose.g_earth();
+    let nv = mesh.vertices.len();
+    let amp = wave.amplitude * wave.ramp(t);
+    let k = wave.k;
+    let (kx, ky) = (k * wave.heading.cos(), -k * wave.heading.sin());
+    let wt = wave.omega * t;
+    ws.earth.resize(nv, Vector3::zeros());
+    ws.depth.resize(nv, 0.0);
+    ws.half_cos.resize(nv, 0.0);
+    ws.half_sin.resize(nv, 0.0);
+    ws.half_exp.resize(nv, 0.0);
+    for (i, v) in mesh.vertices.iter().enumerate() {
+        let e = g + r * v;
+        let half = 0.5 * (kx * e.x + ky * e.y - wt);
+        let (sh, ch) = half.sin_cos();
+        let zeta = amp * (ch * ch - sh * sh);
+        ws.earth[i] = e;
+        ws.depth[i] = e.z + zeta;
+        ws.half_cos[i] = ch;
+        ws.half_sin[i] = sh;
+        ws.half_exp[i] = (-0.5 * k * e.z).exp();
+    }
+    ws.edge_head.resize(mesh.edges.len(), 0.0);
+    for (j, &[a, b]) in mesh.edges.iter().enumerate() {
+        let (a, b) = (a as usize, b as usize);
+        if ws.depth[a] > 0.0 && ws.depth[b] > 0.0 {
+            let zeta = amp * (ws.half_cos[a] * ws.half_cos[b] - ws.half_sin[a] * ws.half_sin[b]);
+            let zm = 0.5 * (ws.earth[a].z + ws.earth[b].z);
+            ws.edge_head[j] = zeta * ws.half_exp[a] * ws.half_exp[b] * (-k * zeta).exp() + zm;
+        }
+    }
+    let surface = WaveAt { wave, t };
+    let mut force = Vector3::zeros();
+    let mut moment = Vector3::zeros();
+    let mut area = 0.0;
+    let add = |tri: &[Vector3<f64>; 3],
+               p: [f64; 3],
+               force: &mut Vector3<f64>,
+               moment: &mut Vector3<f64>,
+               area: &mut f64| {
+        let s = (tri[1] - tri[0]).cross(&(tri[2] - tri[0])) * 0.5;
+        let m0 = (tri[0] + tri[1]) * 0.5 - g;
+        let m1 = (tri[1] + tri[2]) * 0.5 - g;
+        let m2 = (tri[2] + tri[0]) * 0.5 - g;
+        let ip = (p[0] + p[1] + p[2]) / 3.0;
+        let ipr = (m0 * p[0] + m1 * p[1] + m2 * p[2]) / 3.0;
+        *force -= s * ip;
+        *moment -= ipr.cross(&s);
+        *area += s.norm();
+    };
+    for (t3, e3) in mesh.triangles.iter().zip(&mesh.triangle_edges) {
+        let (a, b, c) = (t3[0] as usize, t3[1] as usize, t3[2] as usize);
+        let h = [ws.depth[a], ws.depth[b], ws.depth[c]];
+        let wet = (h[0] > 0.0) as u8 + (h[1] > 0.0) as u8 + (h[2] > 0.0) as u8;
+        if wet == 0 {
+            continue;
+        }
+        let tri = [ws.earth[a], ws.earth[b], ws.earth[c]];
+        if wet == 3 {
+            let p = [
+                ws.edge_head[e3[0] as usize],
+                ws.edge_head[e3[1] as usize],
+                ws.edge_head[e3[2] as usize],
+            ];
+            add(&tri, p, &mut force, &mut moment, &mut area);
+        } else {
+            clip_triangle(&tri, h, |q| {
+                let m = [
+                    (q[0] + q[1]) * 0.5,
+                    (q[1] + q[2]) * 0.5,
+                    (q[2] + q[0]) * 0.5,
+                ];
+                let p = [
+                    surface.head(&m[0]),
+                    surface.head(&m[1]),
+                    surface.head(&m[2]),
+                ];
+                add(q, p, &mut force, &mut moment, &mut area);
+            });
+        }
+    }
+    Loads {
+        force: force * rho_g,
+        moment: moment * rho_g,
         wetted_area: area,
     }
 }

@@ -377,3 +377,48 @@ fn dtmb5415_coarse_mesh_against_the_reference_stl() {
         r.wetted_area_m2
     );
 }
+
+#[test]
+fn lean_wave_integral_equals_the_plain_one() {
+    use heelwave::pressure::{wave_loads, WaveAt};
+    use heelwave::waves::RegularWave;
+    let ship = dtmb(MeshDensity::Coarse);
+    let mut ws = Workspace::default();
+    for (i, (h, omega, mu)) in [
+        (3.9, 0.6283, 0.0),
+        (1.5, 0.8976, std::f64::consts::PI),
+        (6.0, 0.4488, 0.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let wave = RegularWave::new(h, omega, mu, 9.81).with_ramp(0.0, 20.0);
+        for (j, t) in [3.0, 11.0, 40.0].into_iter().enumerate() {
+            let pose = Pose {
+                x_g: 7.0 * (i + j) as f64,
+                z_g: -1.39 + 0.3 * j as f64,
+                heel: 0.1 * i as f64,
+                trim: 0.01,
+            };
+            let plain = pressure_loads(
+                &ship.body,
+                &pose,
+                &WaveAt { wave: &wave, t },
+                1025.0 * 9.81,
+                &mut ws,
+            );
+            let lean = wave_loads(&ship.body, &pose, &wave, t, 1025.0 * 9.81, &mut ws);
+            let scale_f = plain.force.norm();
+            let scale_m = plain.moment.norm().max(scale_f * 10.0);
+            assert!(
+                (plain.force - lean.force).norm() <= 1e-10 * scale_f,
+                "force {i} {j}"
+            );
+            assert!(
+                (plain.moment - lean.moment).norm() <= 1e-10 * scale_m,
+                "moment {i} {j}"
+            );
+            assert!((plain.wetted_area - lean.wetted_area).abs() <= 1e-10 * plain.wetted_area);
+        }
+    }
+}
