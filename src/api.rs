@@ -303,7 +303,12 @@ pub fn simulate(scenario: &Scenario, read: HullReader) -> Result<SimulationOut> 
     let case = case(scenario, read)?;
     let settled = settle(&case)?;
     let c = scenario.heeling.crest_position;
-    let t_on = onset_time(&case, &settled, c)?;
+    let t_on = match scenario.heeling.phase_at_g_deg {
+        Some(p) => {
+            crate::simulation::onset_time_at_phase(&case, &settled, case.ship.lcg, p.to_radians())?
+        }
+        None => onset_time(&case, &settled, c)?,
+    };
     let y_on = settled.state_at(t_on);
     let resp = respond(&case, t_on, y_on, true, false)?;
     let mut series = Series::default();

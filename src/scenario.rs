@@ -171,6 +171,10 @@ pub struct HeelingSpec {
     pub crest_position: f64,
     /// Length of a pulse in natural roll periods.
     pub pulse_roll_periods: f64,
+    /// Instead of a crest position: switch the moment on when the wave phase at G is this
+    /// (deg; 0 = crest at G, 180 = trough at G, as for the paper's Table 2 series).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phase_at_g_deg: Option<f64>,
 }
 
 impl Default for HeelingSpec {
@@ -181,6 +185,7 @@ impl Default for HeelingSpec {
             shape: MomentShape::Step,
             crest_position: 0.494,
             pulse_roll_periods: 2.0,
+            phase_at_g_deg: None,
         }
     }
 }

@@ -254,12 +254,18 @@ pub fn settle(case: &Case) -> Result<Settled> {
 /// Onset time (s): the first time at or after `t_settle` at which the crest is at position c
 /// along the hull (from the ship's actual position in the start-up); `t_settle` in still water.
 pub fn onset_time(case: &Case, settled: &Settled, c: f64) -> Result<f64> {
+    onset_time_at_phase(case, settled, case.crest_x(c), 0.0)
+}
+
+/// Onset time (s): the first time at or after `t_settle` at which the wave phase at hull x
+/// = `x_hull` (m) equals `phase` (rad) modulo 2π (0: a crest there, π: a trough there).
+pub fn onset_time_at_phase(case: &Case, settled: &Settled, x_hull: f64, phase: f64) -> Result<f64> {
     let Some(wave) = case.wave else {
         return Ok(case.t_settle);
     };
-    let x = case.crest_x(c);
+    let x = x_hull;
     let y_s = settled.state_at(case.t_settle);
-    let psi_s = case.phase_at(&wave, x, case.t_settle, &y_s);
+    let psi_s = case.phase_at(&wave, x, case.t_settle, &y_s) - phase;
     // The phase falls when ω > k V cos μ (the usual case) and rises when the ship outruns
     // the waves; the crest is where it passes a multiple of 2π.
     let falling = wave.omega - wave.k * case.speed * wave.heading.cos() > 0.0;
@@ -274,7 +280,7 @@ pub fn onset_time(case: &Case, settled: &Settled, c: f64) -> Result<f64> {
     let start = settled.segments.partition_point(|s| s.t1 <= case.t_settle);
     for seg in &settled.segments[start..] {
         let step = seg.as_step();
-        let g = |t: f64, y: &[f64; N]| case.phase_at(&wave, x, t, y) - target;
+        let g = |t: f64, y: &[f64; N]| case.phase_at(&wave, x, t, y) - phase - target;
         let g1 = g(seg.t1, &seg.y1);
         let crossed = if falling { g1 <= 0.0 } else { g1 >= 0.0 };
         if crossed {
@@ -296,7 +302,7 @@ pub fn onset_time(case: &Case, settled: &Settled, c: f64) -> Result<f64> {
         }
     }
     Err(Error::NoConvergence(format!(
-        "the crest did not reach x/Lpp = {c} within the start-up window"
+        "the wave phase {phase:.3} rad did not reach x = {x_hull:.2} m within the start-up window"
     )))
 }
 
