@@ -3,6 +3,9 @@
 //! position in head and following seas at 0 and 7.8 m/s, H = λ/50 and λ/40, ω = 0.6283 rad/s.
 //! Run: `cargo run --release --example paper_cases -- [none|strip]`.
 
+// The frequencies are the paper's Table 2 values as printed (0.7854 is not π/4 by intent).
+#![allow(clippy::approx_constant)]
+
 use heelwave::api::{self, SweepRequest};
 use heelwave::scenario::Scenario;
 

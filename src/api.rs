@@ -409,6 +409,18 @@ impl SweepRequest {
     }
 }
 
+/// A progress callback `(done, total)`; natively it must be `Send` (the branches run on
+/// all cores), in WebAssembly it may hold a JS function.
+#[cfg(not(target_arch = "wasm32"))]
+pub trait ProgressFn: FnMut(usize, usize) + Send {}
+#[cfg(not(target_arch = "wasm32"))]
+impl<T: FnMut(usize, usize) + Send> ProgressFn for T {}
+/// A progress callback `(done, total)`.
+#[cfg(target_arch = "wasm32")]
+pub trait ProgressFn: FnMut(usize, usize) {}
+#[cfg(target_arch = "wasm32")]
+impl<T: FnMut(usize, usize)> ProgressFn for T {}
+
 /// Output of `sweep`.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct SweepOut {
@@ -436,7 +448,7 @@ pub fn sweep(
     scenario: &Scenario,
     request: &SweepRequest,
     read: HullReader,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn ProgressFn,
 ) -> Result<SweepOut> {
     let positions = request.positions()?;
     let case = case(scenario, read)?;
@@ -450,7 +462,7 @@ pub fn sweep_positions(
     settled: &crate::simulation::Settled,
     positions: &[f64],
     full: bool,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn ProgressFn,
 ) -> Result<SweepOut> {
     use crate::simulation::{onset_time, respond};
     let mut out = SweepOut {
@@ -459,9 +471,44 @@ pub fn sweep_positions(
         ..SweepOut::default()
     };
     let mut stats = settled.stats;
-    for (i, &c) in positions.iter().enumerate() {
+    let run = |c: f64| -> Result<(f64, crate::simulation::Response)> {
         let t_on = onset_time(case, settled, c)?;
-        let r = respond(case, t_on, settled.state_at(t_on), false, !full)?;
+        Ok((
+            t_on,
+            respond(case, t_on, settled.state_at(t_on), false, !full)?,
+        ))
+    };
+    // Natively the branches run on all cores (rayon); in WebAssembly the page spreads them
+    // over Web Workers instead, and each worker runs its share in order.
+    #[cfg(not(target_arch = "wasm32"))]
+    let results: Vec<Result<(f64, crate::simulation::Response)>> = {
+        use rayon::prelude::*;
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let progress = std::sync::Mutex::new(progress);
+        positions
+            .par_iter()
+            .map(|&c| {
+                let r = run(c);
+                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                if let Ok(mut p) = progress.lock() {
+                    (*p)(n, positions.len());
+                }
+                r
+            })
+            .collect()
+    };
+    #[cfg(target_arch = "wasm32")]
+    let results: Vec<Result<(f64, crate::simulation::Response)>> = positions
+        .iter()
+        .enumerate()
+        .map(|(i, &c)| {
+            let r = run(c);
+            progress(i + 1, positions.len());
+            r
+        })
+        .collect();
+    for (&c, r) in positions.iter().zip(results) {
+        let (t_on, r) = r?;
         stats += r.stats;
         out.crest_position.push(c);
         out.dynamic_angle_deg
@@ -469,7 +516,6 @@ pub fn sweep_positions(
         out.max_roll_deg.push(r.max_roll.to_degrees());
         out.capsized.push(r.capsize.is_some());
         out.t_moment_s.push(t_on);
-        progress(i + 1, positions.len());
     }
     out.stats = Some(stats.into());
     Ok(out)
