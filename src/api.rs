@@ -520,3 +520,30 @@ pub fn sweep_positions(
     out.stats = Some(stats.into());
     Ok(out)
 }
+
+/// Options of `gm-wave`: crest positions from..=to by step (x/Lpp).
+pub type GmWaveRequest = SweepRequest;
+
+/// `heelwave gm-wave`: quasi-static GM on the scenario's wave against crest position.
+pub fn gm_wave(
+    scenario: &Scenario,
+    request: &GmWaveRequest,
+    read: HullReader,
+) -> Result<crate::analysis::gm_wave::GmInWave> {
+    let positions = request.positions()?;
+    let Some(w) = &scenario.wave else {
+        return Err(Error::field(
+            "wave",
+            "null",
+            "gm-wave needs a wave: give wave.omega_rad_s and its height or steepness",
+        ));
+    };
+    let (ship, _) = resolve(scenario, read)?;
+    let wave = crate::waves::RegularWave::new(
+        w.height(ship.g),
+        w.omega_rad_s,
+        w.heading_deg.to_radians(),
+        ship.g,
+    );
+    crate::analysis::gm_wave::gm_in_wave(&ship, &wave, &positions)
+}

@@ -162,6 +162,18 @@ pub fn balance_at_heel(
     start: Option<(f64, f64)>,
     ws: &mut Workspace,
 ) -> Result<(Pose, f64)> {
+    balance_at_heel_on(ship, heel, start, &StillWater, ws)
+}
+
+/// [`balance_at_heel`] on any free surface (a frozen wave for the quasi-static GM in waves).
+/// The pose's x_g is 0: place the surface relative to the ship.
+pub fn balance_at_heel_on<S: crate::pressure::FreeSurface>(
+    ship: &Ship,
+    heel: f64,
+    start: Option<(f64, f64)>,
+    surface: &S,
+    ws: &mut Workspace,
+) -> Result<(Pose, f64)> {
     let w = ship.weight();
     let l = ship.hull.lpp_m;
     let eval = |x: &Vector2<f64>, ws: &mut Workspace| {
@@ -171,7 +183,7 @@ pub fn balance_at_heel(
             trim: x[1],
             heel,
         };
-        let loads = pressure_loads(&ship.body, &p, &StillWater, ship.rho * ship.g, ws);
+        let loads = pressure_loads(&ship.body, &p, surface, ship.rho * ship.g, ws);
         (
             Vector2::new((loads.force.z + w) / w, loads.moment.y / (w * l)),
             roll_moment(&loads.moment, &p),
@@ -216,7 +228,7 @@ pub fn balance_at_heel(
     if r.norm() > 1e-8 {
         // A bad continuation start: restart from a fresh bisection once.
         if start.is_some() {
-            return balance_at_heel(ship, heel, None, ws);
+            return balance_at_heel_on(ship, heel, None, surface, ws);
         }
         return Err(Error::NoConvergence(format!(
             "no balance in sinkage and trim at heel {:.1}° (residual {:.1e})",

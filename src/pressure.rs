@@ -147,6 +147,28 @@ impl FreeSurface for WaveAt<'_> {
     }
 }
 
+/// A regular wave frozen at time `t` (s) with the pressure hydrostatic below its surface,
+/// p = ρ g (Z + ζ): the quasi-static "ship balanced on a wave" of GM-in-waves calculations
+/// (no Smith effect), as the paper's Fig. 9 (computed with a hydrostatic code).
+#[derive(Clone, Copy, Debug)]
+pub struct FrozenWave<'a> {
+    /// The wave.
+    pub wave: &'a RegularWave,
+    /// Time (s).
+    pub t: f64,
+}
+
+impl FreeSurface for FrozenWave<'_> {
+    #[inline(always)]
+    fn depth(&self, p: &Vector3<f64>) -> f64 {
+        p.z + self.wave.elevation(p.x, p.y, self.t)
+    }
+    #[inline(always)]
+    fn head(&self, p: &Vector3<f64>) -> f64 {
+        self.depth(p)
+    }
+}
+
 /// Reusable scratch space (no allocation per evaluation once sized).
 #[derive(Clone, Debug, Default)]
 pub struct Workspace {

@@ -53,6 +53,14 @@ mod cli {
             #[arg(long)]
             first_swing: bool,
         },
+        /// Quasi-static GM on the scenario's wave against crest position.
+        GmWave {
+            #[command(flatten)]
+            common: Common,
+            /// Crest positions FROM:TO:STEP (x/Lpp).
+            #[arg(long, default_value = "0:1:0.05")]
+            crest: String,
+        },
         /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
         MakeHulls {
             /// Folder with dtmb5415_sections_L142.0.csv.
@@ -161,6 +169,25 @@ mod cli {
         s
     }
 
+    /// Parse `FROM:TO:STEP`.
+    fn crest_range(crest: &str, full: bool) -> Result<api::SweepRequest> {
+        let parts: Vec<&str> = crest.split(':').collect();
+        let nums: Vec<f64> = parts.iter().filter_map(|p| p.trim().parse().ok()).collect();
+        if parts.len() != 3 || nums.len() != 3 {
+            return Err(Error::field(
+                "--crest",
+                crest,
+                "must be FROM:TO:STEP, e.g. 0:1:0.05",
+            ));
+        }
+        Ok(api::SweepRequest {
+            from: nums[0],
+            to: nums[1],
+            step: nums[2],
+            full,
+        })
+    }
+
     fn run(cli: Cli) -> Result<()> {
         let reader: &dyn Fn(&str) -> Result<Vec<u8>> = &read_file;
         match cli.command {
@@ -195,21 +222,7 @@ mod cli {
                 crest,
                 first_swing,
             } => {
-                let parts: Vec<&str> = crest.split(':').collect();
-                let nums: Vec<f64> = parts.iter().filter_map(|p| p.trim().parse().ok()).collect();
-                if parts.len() != 3 || nums.len() != 3 {
-                    return Err(Error::field(
-                        "--crest",
-                        &crest,
-                        "must be FROM:TO:STEP, e.g. 0:1:0.05",
-                    ));
-                }
-                let req = api::SweepRequest {
-                    from: nums[0],
-                    to: nums[1],
-                    step: nums[2],
-                    full: !first_swing,
-                };
+                let req = crest_range(&crest, !first_swing)?;
                 let out = api::sweep(
                     &read_scenario(&common.scenario)?,
                     &req,
@@ -217,6 +230,13 @@ mod cli {
                     &mut |_, _| {},
                 )?;
                 print(&out, common.csv)
+            }
+            Command::GmWave { common, crest } => {
+                let req = crest_range(&crest, true)?;
+                print(
+                    &api::gm_wave(&read_scenario(&common.scenario)?, &req, Some(reader))?,
+                    common.csv,
+                )
             }
             Command::MakeHulls { data, out } => {
                 let csv = read_file(&format!("{data}/dtmb5415_sections_L142.0.csv"))?;

@@ -1,0 +1,87 @@
+//! Quasi-static GM and GZ in a longitudinal wave (the paper's Fig. 9): the ship balanced in
+//! sinkage and trim on a frozen wave, with the pressure hydrostatic below the local surface,
+//! for each crest position along the hull; GM from the slope of GZ at ±1° of heel.
+//! Depends on: `hydrostatics::balance_at_heel_on`, `pressure::FrozenWave`, `waves`, `ship`.
+
+use crate::hydrostatics::balance_at_heel_on;
+use crate::pressure::{FrozenWave, Workspace};
+use crate::ship::Ship;
+use crate::waves::RegularWave;
+use crate::Result;
+use serde::Serialize;
+
+/// Heel (rad) of the central difference for GM.
+const GM_HEEL: f64 = 0.017_453_292_519_943_295; // 1°
+
+/// GM against crest position.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct GmInWave {
+    /// Crest positions (x/Lpp from the AP).
+    pub crest_position: Vec<f64>,
+    /// Transverse metacentric height (m): dGZ/dφ at upright, balanced in sinkage and trim.
+    pub gm_m: Vec<f64>,
+    /// Sinkage of G from the still-water equilibrium (m, positive deeper).
+    pub sinkage_m: Vec<f64>,
+    /// Trim (deg, bow up).
+    pub trim_deg: Vec<f64>,
+    /// Smallest GM (m).
+    pub gm_min_m: f64,
+    /// Largest GM (m).
+    pub gm_max_m: f64,
+    /// Still-water GM by the same central difference (m).
+    pub gm_still_water_m: f64,
+}
+
+/// The wave of `wave`, frozen at the time at which its crest is at hull x = `x_crest` (m)
+/// when the ship's G is at Earth X = 0 (no ramp).
+pub fn frozen_at_crest(ship: &Ship, wave: &RegularWave, x_crest: f64) -> (RegularWave, f64) {
+    let w = RegularWave::new(2.0 * wave.amplitude, wave.omega, wave.heading, ship.g);
+    // Phase k cos μ X − ω t = 0 at X = x_crest − LCG (trim neglected for the placement).
+    let t = w.k * w.heading.cos() * (x_crest - ship.lcg) / w.omega;
+    (w, t)
+}
+
+/// GM (m) on a surface, by the central difference of GZ at ±1°; with the upright balance.
+fn gm_on<S: crate::pressure::FreeSurface>(
+    ship: &Ship,
+    surface: &S,
+    start: (f64, f64),
+    ws: &mut Workspace,
+) -> Result<(f64, f64, f64)> {
+    let (p0, _) = balance_at_heel_on(ship, 0.0, Some(start), surface, ws)?;
+    let (_, gp) = balance_at_heel_on(ship, GM_HEEL, Some((p0.z_g, p0.trim)), surface, ws)?;
+    let (_, gn) = balance_at_heel_on(ship, -GM_HEEL, Some((p0.z_g, p0.trim)), surface, ws)?;
+    // GZ(φ) ≈ GM φ + c φ³: the central difference cancels the even part (asymmetry of the
+    // wave-balanced pose) and its cubic error is below 0.03 % of GM at 1°.
+    Ok(((gp - gn) / (2.0 * GM_HEEL), p0.z_g, p0.trim))
+}
+
+/// GM in the wave `wave` (height and length as given) at each crest position.
+pub fn gm_in_wave(ship: &Ship, wave: &RegularWave, positions: &[f64]) -> Result<GmInWave> {
+    let mut ws = Workspace::default();
+    let up = crate::hydrostatics::equilibrium(ship, 0.0)?;
+    let (gm0, _, _) = gm_on(
+        ship,
+        &crate::pressure::StillWater,
+        (up.z_g, up.trim),
+        &mut ws,
+    )?;
+    let mut out = GmInWave {
+        gm_still_water_m: gm0,
+        ..GmInWave::default()
+    };
+    let mut start = (up.z_g, up.trim);
+    for &c in positions {
+        let x = ship.hull.ap_x_m + c * ship.hull.lpp_m;
+        let (w, t) = frozen_at_crest(ship, wave, x);
+        let (gm, z, th) = gm_on(ship, &FrozenWave { wave: &w, t }, start, &mut ws)?;
+        start = (z, th);
+        out.crest_position.push(c);
+        out.gm_m.push(gm);
+        out.sinkage_m.push(z - up.z_g);
+        out.trim_deg.push(th.to_degrees());
+    }
+    out.gm_min_m = out.gm_m.iter().copied().fold(f64::INFINITY, f64::min);
+    out.gm_max_m = out.gm_m.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    Ok(out)
+}
