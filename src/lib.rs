@@ -11,6 +11,7 @@
 //! Units: SI and radians inside; degrees and tonnes only at the edges (scenario, outputs).
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod api;
 pub mod dynamics;
 pub mod error;
