@@ -547,3 +547,211 @@ pub fn gm_wave(
     );
     crate::analysis::gm_wave::gm_in_wave(&ship, &wave, &positions)
 }
+
+/// Output of `coefficients`: arrays aligned with `omega_rad_s`.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct CoefficientsOut {
+    /// Wave frequency (rad/s).
+    pub omega_rad_s: Vec<f64>,
+    /// Encounter frequency (rad/s).
+    pub omega_e_rad_s: Vec<f64>,
+    /// Added masses (kg, kg·m, kg·m²).
+    pub a11: Vec<f64>,
+    #[allow(missing_docs)]
+    pub a33: Vec<f64>,
+    #[allow(missing_docs)]
+    pub a35: Vec<f64>,
+    #[allow(missing_docs)]
+    pub a53: Vec<f64>,
+    #[allow(missing_docs)]
+    pub a55: Vec<f64>,
+    /// Damping (N·s/m, N·s, N·m·s).
+    pub b11: Vec<f64>,
+    #[allow(missing_docs)]
+    pub b33: Vec<f64>,
+    #[allow(missing_docs)]
+    pub b35: Vec<f64>,
+    #[allow(missing_docs)]
+    pub b53: Vec<f64>,
+    #[allow(missing_docs)]
+    pub b55: Vec<f64>,
+    /// Total excitation (Froude–Krylov + diffraction) per metre of wave amplitude: amplitude
+    /// (N/m, N/m, N·m/m) and phase (deg) relative to the wave at G, F = a|f|cos(ψ_G + phase);
+    /// heave positive down, pitch bow up.
+    pub f1_amplitude: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f1_phase_deg: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f3_amplitude: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f3_phase_deg: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f5_amplitude: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f5_phase_deg: Vec<f64>,
+    /// Diffraction part alone, same convention.
+    pub f3_diffraction_amplitude: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f3_diffraction_phase_deg: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f5_diffraction_amplitude: Vec<f64>,
+    #[allow(missing_docs)]
+    pub f5_diffraction_phase_deg: Vec<f64>,
+    /// Source of the coefficients.
+    pub method: String,
+}
+
+/// Frequencies FROM..=TO by STEP (rad/s).
+#[derive(Clone, Copy, Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OmegaRange {
+    /// First (rad/s).
+    pub from: f64,
+    /// Last (rad/s).
+    pub to: f64,
+    /// Step (rad/s).
+    pub step: f64,
+}
+
+impl Default for OmegaRange {
+    fn default() -> Self {
+        OmegaRange {
+            from: 0.3,
+            to: 1.3,
+            step: 0.1,
+        }
+    }
+}
+
+impl OmegaRange {
+    /// The frequencies, validated.
+    pub fn values(&self) -> Result<Vec<f64>> {
+        if !(self.from.is_finite() && self.from > 0.0 && self.from <= 10.0) {
+            return Err(Error::field(
+                "omega.from",
+                self.from,
+                "must be in (0, 10] rad/s",
+            ));
+        }
+        if !(self.to.is_finite() && self.to >= self.from && self.to <= 10.0) {
+            return Err(Error::field(
+                "omega.to",
+                self.to,
+                "must be between omega.from and 10 rad/s",
+            ));
+        }
+        if !(self.step.is_finite() && self.step > 0.0) || (self.to - self.from) / self.step > 2000.0
+        {
+            return Err(Error::field(
+                "omega.step",
+                self.step,
+                "must be positive, at most 2000 frequencies",
+            ));
+        }
+        let n = ((self.to - self.from) / self.step + 1e-9).floor() as usize;
+        Ok((0..=n).map(|i| self.from + i as f64 * self.step).collect())
+    }
+}
+
+/// `heelwave coefficients`: radiation and excitation coefficients at the scenario's speed
+/// and heading (head sea when the scenario has no wave) over a range of wave frequencies.
+pub fn coefficients(
+    scenario: &Scenario,
+    range: &OmegaRange,
+    read: HullReader,
+) -> Result<CoefficientsOut> {
+    let omegas = range.values()?;
+    let (ship, _) = resolve(scenario, read)?;
+    let heading = scenario
+        .wave
+        .as_ref()
+        .map(|w| w.heading_deg)
+        .unwrap_or(180.0)
+        .to_radians();
+    let speed = scenario.speed_m_s;
+    let strip = match scenario.hydrodynamics.as_str() {
+        "strip" => Some(crate::hydrodynamics::StripModel::new(&ship)?),
+        "none" => {
+            return Err(Error::field(
+                "hydrodynamics",
+                "\"none\"",
+                "has no coefficients: use `strip` or a WAMIT path",
+            ))
+        }
+        _ => None,
+    };
+    let mut out = CoefficientsOut::default();
+    for &w in &omegas {
+        let c = match &strip {
+            Some(m) => m.coefficients(w, speed, heading)?,
+            None => {
+                let mut s = scenario.clone();
+                let mut wave = s.wave.clone().unwrap_or_default();
+                wave.omega_rad_s = w;
+                wave.heading_deg = heading.to_degrees();
+                s.wave = Some(wave);
+                let (h, method) =
+                    crate::hydro_source::coefficients(&ship, &s, &scenario.hydrodynamics)?;
+                // Only the model's fields are known here: report them with zero FK.
+                let z = nalgebra::Complex::new(0.0, 0.0);
+                crate::hydrodynamics::Coefficients {
+                    omega: w,
+                    omega_e: crate::waves::RegularWave::new(1.0, w, heading, ship.g)
+                        .encounter_frequency(speed),
+                    a11: h.a11,
+                    a33: h.a33,
+                    a35: h.a35,
+                    a53: h.a53,
+                    a55: h.a55,
+                    b11: h.b11,
+                    b33: h.b33,
+                    b35: h.b35,
+                    b53: h.b53,
+                    b55: h.b55,
+                    f1_fk: z,
+                    f3_fk: z,
+                    f5_fk: z,
+                    f1_diff: nalgebra::Complex::new(h.f1.0, h.f1.1),
+                    f3_diff: nalgebra::Complex::new(h.f3.0, h.f3.1),
+                    f5_diff: nalgebra::Complex::new(h.f5.0, h.f5.1),
+                    method,
+                }
+            }
+        };
+        let ex = c.excitation();
+        out.omega_rad_s.push(w);
+        out.omega_e_rad_s.push(c.omega_e);
+        for (v, x) in [
+            (&mut out.a11, c.a11),
+            (&mut out.a33, c.a33),
+            (&mut out.a35, c.a35),
+            (&mut out.a53, c.a53),
+            (&mut out.a55, c.a55),
+            (&mut out.b11, c.b11),
+            (&mut out.b33, c.b33),
+            (&mut out.b35, c.b35),
+            (&mut out.b53, c.b53),
+            (&mut out.b55, c.b55),
+            (&mut out.f1_amplitude, ex[0].norm()),
+            (&mut out.f1_phase_deg, ex[0].arg().to_degrees()),
+            (&mut out.f3_amplitude, ex[1].norm()),
+            (&mut out.f3_phase_deg, ex[1].arg().to_degrees()),
+            (&mut out.f5_amplitude, ex[2].norm()),
+            (&mut out.f5_phase_deg, ex[2].arg().to_degrees()),
+            (&mut out.f3_diffraction_amplitude, c.f3_diff.norm()),
+            (
+                &mut out.f3_diffraction_phase_deg,
+                c.f3_diff.arg().to_degrees(),
+            ),
+            (&mut out.f5_diffraction_amplitude, c.f5_diff.norm()),
+            (
+                &mut out.f5_diffraction_phase_deg,
+                c.f5_diff.arg().to_degrees(),
+            ),
+        ] {
+            v.push(x);
+        }
+        out.method = c.method.clone();
+    }
+    Ok(out)
+}

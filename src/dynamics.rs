@@ -3,7 +3,8 @@
 //! integral on the instantaneous wetted surface, linear + quadratic roll damping that always
 //! opposes the roll rate, constant radiation added mass and damping acting on the motions
 //! relative to the steady advance, harmonic linear diffraction forces, a proportional surge
-//! controller that holds the speed, and the heeling moment.
+//! controller that holds the speed (with a slow position term that keeps the mean advance at
+//! V t), and the heeling moment. Forward-speed radiation terms may add restoring terms C.
 //!
 //! State (SI, Earth frame of `docs/conventions.md`): `[X_G, Z_G, φ, θ, Ẋ_G, Ż_G, φ̇, θ̇]`.
 //! The translational equations are written in the Earth frame, m Ẍ = ΣF_X and
@@ -77,6 +78,15 @@ pub struct Hydrodynamics {
     pub f3: Complex,
     /// Pitch diffraction moment per metre of amplitude (N·m/m, positive bow up).
     pub f5: Complex,
+    /// Heave force per metre of heave from the equilibrium (N/m): forward-speed radiation
+    /// terms applied as restoring (see `hydro_source`); 0 at zero speed.
+    pub c33: f64,
+    /// Heave force per radian of pitch (N/rad).
+    pub c35: f64,
+    /// Pitch moment per metre of heave (N·m/m).
+    pub c53: f64,
+    /// Pitch moment per radian of pitch (N·m/rad).
+    pub c55: f64,
 }
 
 /// The heeling moment in time: `moment` (N·m, positive heels to starboard) from `t_on` to
@@ -113,8 +123,13 @@ impl HeelingSchedule {
     }
 }
 
-/// Time constant of the surge speed controller (s): X_ctrl = −(m + A11)(Ẋ − V)/τ.
-pub const SURGE_CONTROL_TIME_S: f64 = 10.0;
+/// Time constant of the surge speed controller (s): the speed error Ẋ − V decays with it.
+pub const SURGE_CONTROL_TIME_S: f64 = 2.0;
+/// Period (s) of the controller's position term, which keeps the ship on its steady advance
+/// X = V t on average (a pure speed controller leaves a mean speed error under the mean wave
+/// surge force, and the drift detunes the encounter phase). Long against every encounter
+/// period, so the wave-frequency surge motion is left free.
+pub const SURGE_CONTROL_PERIOD_S: f64 = 60.0;
 
 /// The loads acting at one instant, split by origin (for export and checks). Forces in
 /// N, Earth axes (Z down); moments in N·m: roll about the body x axis, pitch about Earth Y.
@@ -122,7 +137,7 @@ pub const SURGE_CONTROL_TIME_S: f64 = 10.0;
 pub struct LoadBreakdown {
     /// Hydrostatic + Froude–Krylov (pressure integral): surge, heave, roll, pitch.
     pub pressure: [f64; 4],
-    /// Radiation damping terms −B·v (surge, heave, pitch); added-mass terms act through
+    /// Radiation terms −B·v − C·Δx (surge, heave, pitch); added-mass terms act through
     /// the mass matrix.
     pub radiation_damping: [f64; 3],
     /// Diffraction (surge, heave, pitch).
@@ -157,6 +172,8 @@ pub struct Model<'a> {
     hp_inverse: Matrix2<f64>,
     rho_g: f64,
     ws: Workspace,
+    /// Equilibrium depth of G (m) and trim (rad) the `c` terms act from.
+    reference: (f64, f64),
 }
 
 impl<'a> Model<'a> {
@@ -190,7 +207,14 @@ impl<'a> Model<'a> {
             hp_inverse,
             rho_g: ship.rho * ship.g,
             ws: Workspace::default(),
+            reference: (0.0, 0.0),
         }
+    }
+
+    /// Set the equilibrium (depth of G m, trim rad) from which the `c` terms act.
+    pub fn with_reference(mut self, z_g: f64, trim: f64) -> Self {
+        self.reference = (z_g, trim);
+        self
     }
 
     /// Roll inertia in water I'x = m kxx² (kg·m²).
@@ -220,10 +244,11 @@ impl<'a> Model<'a> {
         let h = &self.hydro;
         let du = y[VX] - self.speed;
         let (vz, q) = (y[VZ], y[Q]);
+        let (dz, dth) = (y[Z] - self.reference.0, y[THETA] - self.reference.1);
         let radiation_damping = [
             -h.b11 * du,
-            -h.b33 * vz - h.b35 * q,
-            -h.b53 * vz - h.b55 * q,
+            -h.b33 * vz - h.b35 * q - h.c33 * dz - h.c35 * dth,
+            -h.b53 * vz - h.b55 * q - h.c53 * dz - h.c55 * dth,
         ];
         let diffraction = match &self.wave {
             Some(w) if h.f1 != (0.0, 0.0) || h.f3 != (0.0, 0.0) || h.f5 != (0.0, 0.0) => {
@@ -241,7 +266,11 @@ impl<'a> Model<'a> {
             diffraction,
             roll_damping: -self.ixx * (2.0 * self.alpha * p + self.beta * p.abs() * p),
             heeling: self.heeling.at(t),
-            control: -self.surge_mass * du / SURGE_CONTROL_TIME_S,
+            control: {
+                // X_ctrl = −(m + A11)[(Ẋ − V)/τ + ω_x² (X − V t)], ω_x = 2π/T_x.
+                let wx = 2.0 * std::f64::consts::PI / SURGE_CONTROL_PERIOD_S;
+                -self.surge_mass * (du / SURGE_CONTROL_TIME_S + wx * wx * (y[X] - self.speed * t))
+            },
         }
     }
 }

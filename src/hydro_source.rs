@@ -1,21 +1,159 @@
 //! Where the radiation and diffraction coefficients of a scenario come from, for the
-//! `hydrodynamics` choices other than `none`: `strip` (computed from the hull) or a path to
-//! panel-code results in WAMIT format. Depends on: `hydrodynamics` (when built), `scenario`.
+//! `hydrodynamics` choices other than `none`: `strip` (strip theory computed from the hull,
+//! `hydrodynamics::StripModel`) or a path to panel-code results in WAMIT format
+//! (`PATH.1` with `PATH.3`, or `PATH.3fk` and `PATH.3sc`; native only). The coefficients are
+//! taken at the encounter frequency of the scenario's wave; in still water at the natural
+//! roll frequency, where the heave and pitch that the heeling drives (through the
+//! heel-dependent displacement, φ·Δφ about the mean heel) oscillate.
+//! Depends on: `hydrodynamics`, `scenario`, `ship`.
 
 use crate::dynamics::Hydrodynamics;
+use crate::hydrodynamics::{Coefficients, StripModel};
 use crate::scenario::Scenario;
 use crate::ship::Ship;
 use crate::{Error, Result};
 
-/// Coefficients for `hydrodynamics = choice`.
+/// The wave frequency, speed and heading at which to take the coefficients.
+fn condition(ship: &Ship, scenario: &Scenario) -> Result<(f64, f64, f64)> {
+    Ok(match &scenario.wave {
+        Some(w) => (
+            w.omega_rad_s,
+            scenario.speed_m_s,
+            w.heading_deg.to_radians(),
+        ),
+        None => {
+            let (_, t) = crate::hydrostatics::hydrostatics(ship)?;
+            let omega_roll = (ship.g * t.gmt_m.max(0.05)).sqrt() / ship.kxx;
+            // Zero speed: the encounter frequency is the wave frequency.
+            (omega_roll, 0.0, std::f64::consts::PI)
+        }
+    })
+}
+
+fn to_model(c: &Coefficients) -> Hydrodynamics {
+    Hydrodynamics {
+        a11: c.a11,
+        a33: c.a33,
+        a35: c.a35,
+        a53: c.a53,
+        a55: c.a55,
+        b11: c.b11,
+        b33: c.b33,
+        b35: c.b35,
+        b53: c.b53,
+        b55: c.b55,
+        f1: (c.f1_diff.re, c.f1_diff.im),
+        f3: (c.f3_diff.re, c.f3_diff.im),
+        f5: (c.f5_diff.re, c.f5_diff.im),
+        ..Hydrodynamics::default()
+    }
+}
+
+/// Coefficients for `hydrodynamics = choice` (`strip` or a WAMIT path).
 pub fn coefficients(
-    _ship: &Ship,
-    _scenario: &Scenario,
+    ship: &Ship,
+    scenario: &Scenario,
     choice: &str,
 ) -> Result<(Hydrodynamics, String)> {
+    let (omega, speed, heading) = condition(ship, scenario)?;
+    let still = scenario.wave.is_none();
+    let mut stiffness = [0.0; 4];
+    let mut c = match choice {
+        "strip" => {
+            let model = StripModel::new(ship)?;
+            let mut c = model.coefficients(omega, speed, heading)?;
+            if speed > 0.0 {
+                // The forward-speed parts of STF's added masses carry 1/ω_e² (A35, A53:
+                // ∓U B33/ω_e²; A55: U² A33/ω_e²). On accelerations in a constant-coefficient
+                // time domain they make heave and pitch unstable at the low encounter
+                // frequencies of following seas (measured: heave grows to 8 m in 130 s at
+                // 7.8 m/s, ω_e 0.31 rad/s). At the encounter frequency ΔA·ẍ = −ω_e² ΔA·x, so
+                // they are applied as the equivalent restoring terms −ω_e² ΔA on the
+                // displacements, and the added masses are the zero-speed ones at ω_e; the
+                // speed parts of the damping stay as they are.
+                let z = model.coefficients(c.omega_e, 0.0, heading)?;
+                let w2 = c.omega_e * c.omega_e;
+                stiffness = [
+                    -w2 * (c.a33 - z.a33),
+                    -w2 * (c.a35 - z.a35),
+                    -w2 * (c.a53 - z.a53),
+                    -w2 * (c.a55 - z.a55),
+                ];
+                c.a33 = z.a33;
+                c.a35 = z.a35;
+                c.a53 = z.a53;
+                c.a55 = z.a55;
+                c.method.push_str("; forward-speed added-mass terms applied as their restoring equivalents at ω_e");
+            }
+            c
+        }
+        path => wamit(ship, path, omega, speed, heading)?,
+    };
+    if still {
+        // No wave, no diffraction.
+        c.f1_diff = nalgebra::Complex::new(0.0, 0.0);
+        c.f3_diff = c.f1_diff;
+        c.f5_diff = c.f1_diff;
+    }
+    let at = if still {
+        format!("at the natural roll frequency {omega:.4} rad/s (still water)")
+    } else {
+        format!("at the encounter frequency {:.4} rad/s", c.omega_e)
+    };
+    let mut h = to_model(&c);
+    h.c33 = stiffness[0];
+    h.c35 = stiffness[1];
+    h.c53 = stiffness[2];
+    h.c55 = stiffness[3];
+    Ok((h, format!("{} {at}", c.method)))
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn wamit(ship: &Ship, path: &str, omega: f64, speed: f64, heading: f64) -> Result<Coefficients> {
+    use crate::hydrodynamics::wamit::{read_wamit_1, read_wamit_3, PanelCodeResults};
+    let base = path.strip_suffix(".1").unwrap_or(path);
+    let read = |ext: &str| -> Result<Option<String>> {
+        let p = format!("{base}{ext}");
+        match std::fs::read_to_string(&p) {
+            Ok(t) => Ok(Some(t)),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+            Err(e) => Err(Error::Io(format!("cannot read {p}: {e}"))),
+        }
+    };
+    let Some(one) = read(".1")? else {
+        return Err(Error::field(
+            "hydrodynamics",
+            format!("\"{path}\""),
+            format!("is neither `strip`, `none` nor panel-code results: {base}.1 not found"),
+        ));
+    };
+    let rad = read_wamit_1(&format!("{base}.1"), &one)?;
+    let ex = |ext: &str| -> Result<Option<crate::hydrodynamics::wamit::WamitExcitation>> {
+        match read(ext)? {
+            Some(t) => Ok(Some(read_wamit_3(&format!("{base}{ext}"), &t)?)),
+            None => Ok(None),
+        }
+    };
+    let results = PanelCodeResults::new(rad, ex(".3")?, ex(".3fk")?, ex(".3sc")?)?;
+    // The files' origin: on the still water plane, vertically through G (the usual choice);
+    // ULEN = 1 m.
+    let (pose, _) = crate::hydrostatics::hydrostatics(ship)?;
+    results
+        .with_origin(0.0, -pose.z_g)
+        .coefficients(omega, speed, heading, ship.rho, ship.g, 1.0)
+}
+
+#[cfg(target_arch = "wasm32")]
+fn wamit(
+    _ship: &Ship,
+    path: &str,
+    _omega: f64,
+    _speed: f64,
+    _heading: f64,
+) -> Result<Coefficients> {
     Err(Error::field(
         "hydrodynamics",
-        format!("\"{choice}\""),
-        "is not available in this build yet: use \"none\" (strip theory and WAMIT files arrive with the hydrodynamics module)",
+        format!("\"{path}\""),
+        "panel-code results are read from files by the command line; in the page use `strip` or `none`",
     ))
 }

@@ -17,6 +17,7 @@ pub mod dynamics;
 pub mod error;
 pub mod hull;
 pub mod hydro_source;
+pub mod hydrodynamics;
 pub mod hydrostatics;
 pub mod integrate;
 pub mod plot;

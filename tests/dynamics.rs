@@ -206,3 +206,50 @@ fn bad_scenarios_are_refused_before_running() {
         assert!(err.contains(needle), "{json}: `{err}` lacks `{needle}`");
     }
 }
+
+#[test]
+fn heave_and_pitch_settle_to_the_encounter_period_before_the_moment() {
+    // With strip-theory radiation damping the start-up transients die out: after the ramp
+    // and settling, heave and pitch repeat every encounter period to within 5 % of their
+    // amplitude (head sea at rest, following and head sea at 7.8 m/s).
+    for (speed, heading) in [(0.0, 180.0), (7.8, 0.0), (7.8, 180.0)] {
+        let s = scenario(&format!(
+            r#"{{"speed_m_s":{speed},"wave":{{"omega_rad_s":0.6283,"steepness":0.025,"heading_deg":{heading}}},"duration_s":5}}"#
+        ));
+        let out = api::simulate(&s, None).unwrap();
+        let te = 2.0 * std::f64::consts::PI / out.encounter_frequency_rad_s;
+        let t = &out.series.t_s;
+        let at = |v: &[f64], x: f64| {
+            let i = t.partition_point(|&ti| ti < x).clamp(1, t.len() - 1);
+            v[i - 1] + (v[i] - v[i - 1]) * (x - t[i - 1]) / (t[i] - t[i - 1])
+        };
+        for (name, v) in [
+            ("heave", &out.series.heave_m),
+            ("pitch", &out.series.pitch_deg),
+        ] {
+            let window: Vec<f64> = t
+                .iter()
+                .copied()
+                .filter(|&x| x > 4.0 * te && x < out.t_moment_s - te)
+                .collect();
+            assert!(window.len() > 10);
+            let amp = window.iter().map(|&x| at(v, x).abs()).fold(0.0, f64::max);
+            let diff = window
+                .iter()
+                .map(|&x| (at(v, x + te) - at(v, x)).abs())
+                .fold(0.0, f64::max);
+            assert!(diff < 0.05 * amp, "{name} at {speed} m/s, heading {heading}: period-to-period {diff} of amplitude {amp}");
+        }
+    }
+}
+
+#[test]
+fn strip_theory_still_water_step() {
+    // Default hydrodynamics (strip): heave and pitch radiation damping take a little more
+    // energy than roll damping alone.
+    let out = api::simulate(&scenario(r#"{"heeling":{"lever_m":0.5}}"#), None).unwrap();
+    let dy = out.dynamic_angle_deg.unwrap();
+    assert!((27.5..30.0).contains(&dy), "dynamic angle {dy}");
+    assert!((out.mean_roll_deg - 15.0).abs() <= 1.0);
+    assert!(out.hydrodynamics.starts_with("strip theory"));
+}

@@ -61,6 +61,14 @@ mod cli {
             #[arg(long, default_value = "0:1:0.05")]
             crest: String,
         },
+        /// Radiation and excitation coefficients against wave frequency.
+        Coefficients {
+            #[command(flatten)]
+            common: Common,
+            /// Wave frequencies FROM:TO:STEP (rad/s).
+            #[arg(long, default_value = "0.3:1.3:0.1")]
+            omega: String,
+        },
         /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
         MakeHulls {
             /// Folder with dtmb5415_sections_L142.0.csv.
@@ -235,6 +243,18 @@ mod cli {
                 let req = crest_range(&crest, true)?;
                 print(
                     &api::gm_wave(&read_scenario(&common.scenario)?, &req, Some(reader))?,
+                    common.csv,
+                )
+            }
+            Command::Coefficients { common, omega } => {
+                let r = crest_range(&omega, true)?;
+                let range = api::OmegaRange {
+                    from: r.from,
+                    to: r.to,
+                    step: r.step,
+                };
+                print(
+                    &api::coefficients(&read_scenario(&common.scenario)?, &range, Some(reader))?,
                     common.csv,
                 )
             }

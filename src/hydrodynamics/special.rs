@@ -18,6 +18,9 @@ type C = Complex<f64>;
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
 const SERIES_RADIUS: f64 = 2.0;
+/// In the second quadrant (Re z ≤ 0 ≤ Im z) the series terms grow at most like e^{|z|} while
+/// |E1| ≥ e^{|Re z|}/|z|·O(1): up to |z| = 8 the series loses fewer than 5 digits there.
+const SERIES_RADIUS_LEFT: f64 = 8.0;
 const ASYMPTOTIC_RADIUS: f64 = 40.0;
 
 /// Which algorithm evaluates E1 at `z`.
@@ -32,7 +35,10 @@ fn region(z: C) -> Region {
     let r = z.norm();
     if r >= ASYMPTOTIC_RADIUS {
         Region::Asymptotic
-    } else if r <= SERIES_RADIUS || (z.re < 0.0 && z.im.abs() <= -z.re) {
+    } else if r <= SERIES_RADIUS
+        || (z.re < 0.0 && z.im.abs() <= -z.re)
+        || (z.re <= 0.0 && r <= SERIES_RADIUS_LEFT)
+    {
         Region::Series
     } else {
         Region::Fraction
@@ -124,17 +130,28 @@ pub fn f_scaled(z: C) -> C {
 
 /// H(z) = e^z E1(z) + ln z, with H(0) = −γ; dH/dz = F(z).
 pub fn h_scaled(z: C) -> C {
+    f_and_h(z).1
+}
+
+/// (F(z), H(z)) together, one evaluation of E1. F(0) is infinite, H(0) = −γ.
+pub fn f_and_h(z: C) -> (C, C) {
     if z.norm() == 0.0 {
-        return C::new(-EULER_GAMMA, 0.0);
+        return (C::new(f64::INFINITY, 0.0), C::new(-EULER_GAMMA, 0.0));
     }
     match region(z) {
         Region::Series => {
-            // e^z(−γ − ln z − S) + ln z = −γ e^z − (e^z − 1) ln z − e^z S
+            // F = e^z(−γ − ln z − S); H = F + ln z = −γ e^z − (e^z − 1) ln z − e^z S
             let ez = z.exp();
-            let em1 = exp_m1(z);
-            -EULER_GAMMA * ez - em1 * ln_upper(z) - ez * series_tail(z)
+            let lz = ln_upper(z);
+            let s = series_tail(z);
+            let f = ez * (-EULER_GAMMA - lz - s);
+            let h = -EULER_GAMMA * ez - exp_m1(z) * lz - ez * s;
+            (f, h)
         }
-        _ => f_scaled(z) + ln_upper(z),
+        _ => {
+            let f = f_scaled(z);
+            (f, f + ln_upper(z))
+        }
     }
 }
 
@@ -159,8 +176,16 @@ mod tests {
     fn tabulated_values() {
         // Abramowitz & Stegun 5.1: E1(1) = 0.219383934395520, E1(2) = 0.048900510708061,
         // E1(i) = −Ci(1) + i(Si(1) − π/2) = −0.337403922900968 − 0.624713256427714 i.
-        assert!(close(e1(C::new(1.0, 0.0)), C::new(0.219_383_934_395_520, 0.0), 1e-13));
-        assert!(close(e1(C::new(2.0, 0.0)), C::new(0.048_900_510_708_061, 0.0), 1e-12));
+        assert!(close(
+            e1(C::new(1.0, 0.0)),
+            C::new(0.219_383_934_395_520, 0.0),
+            1e-13
+        ));
+        assert!(close(
+            e1(C::new(2.0, 0.0)),
+            C::new(0.048_900_510_708_061, 0.0),
+            1e-12
+        ));
         assert!(close(
             e1(C::new(0.0, 1.0)),
             C::new(-0.337_403_922_900_968, -0.624_713_256_427_714),
@@ -173,7 +198,11 @@ mod tests {
             1e-13
         ));
         // E1(10) = 4.156968929685324e-6 (A&S Table 5.1 via e^10 E1(10) = 0.0915633339).
-        assert!(close(e1(C::new(10.0, 0.0)), C::new(4.156_968_929_685_324e-6, 0.0), 1e-10));
+        assert!(close(
+            e1(C::new(10.0, 0.0)),
+            C::new(4.156_968_929_685_324e-6, 0.0),
+            1e-10
+        ));
     }
 
     #[test]
@@ -181,7 +210,8 @@ mod tests {
         // Series against continued fraction just outside |z| = 2, and the fraction against
         // the asymptotic series at |z| = 40, across the second quadrant.
         for k in 0..=18 {
-            let arg = std::f64::consts::FRAC_PI_2 * (1.0 + k as f64 / 18.0);
+            // Up to 3π/4 + a little: beyond it the series alone is used.
+            let arg = std::f64::consts::FRAC_PI_2 * (1.0 + 0.52 * k as f64 / 18.0);
             for r in [2.05, 3.0, 6.0] {
                 let z = C::from_polar(r, arg);
                 let s = z.exp() * (-EULER_GAMMA - ln_upper(z) - series_tail(z));
@@ -207,6 +237,10 @@ mod tests {
             let d = (h_scaled(z + h) - h_scaled(z - h)) / (2.0 * h);
             assert!(close(d, f_scaled(z), 1e-7), "z = {z}");
         }
-        assert!(close(h_scaled(C::new(1e-12, 1e-12)), C::new(-EULER_GAMMA, 0.0), 1e-9));
+        assert!(close(
+            h_scaled(C::new(1e-12, 1e-12)),
+            C::new(-EULER_GAMMA, 0.0),
+            1e-9
+        ));
     }
 }

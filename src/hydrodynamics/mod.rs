@@ -1,0 +1,237 @@
+//! Hydrodynamic coefficients of the hull for the time-domain model and the frequency domain:
+//! sectional 2D added mass and damping by Frank's close-fit source method (`section2d`),
+//! strip theory of Salvesen, Tuck & Faltinsen with the forward-speed terms (`strip`), panel-
+//! code results in WAMIT format (`wamit`), and the linear surge/heave/pitch RAOs (`rao`).
+//!
+//! # Conventions (what every [`Coefficients`] holds)
+//! - Degrees of freedom in the Earth-fixed seakeeping frame that advances with the ship at
+//!   its mean speed: surge x forward; heave Z positive DOWN; pitch θ positive BOW UP (right-
+//!   handed x forward, y starboard, z down). Moments about the centre of gravity G; x is
+//!   measured forward from G. Against the usual seakeeping axes (heave up, pitch bow down)
+//!   both heave and pitch change sign, so A35, A53, B35, B53 keep their usual sign and the
+//!   heave and pitch exciting forces change theirs.
+//! - Added mass A11, A33 in kg, A35 and A53 in kg·m, A55 in kg·m²; damping B11, B33 in N·s/m,
+//!   B35, B53 in N·s, B55 in N·m·s; all at the encounter frequency ω_e = |ω − k U cos μ|.
+//!   A35 is the heave force per unit pitch acceleration, A53 the pitch moment per unit heave
+//!   acceleration.
+//! - Excitation: complex amplitudes per metre of wave amplitude, referred to the wave phase at
+//!   G. With the incident wave ζ(X, t) = a cos(k X cos μ − ω t) (μ = π head sea, μ = 0
+//!   following sea, X the Earth coordinate along the course, k = ω²/g) and
+//!   ψ_G(t) = k X_G(t) cos μ − ω t the wave phase at G, a force component is
+//!   F_j(t) = a · Re(f_j e^{iψ_G(t)}): surge f1 (N/m), heave f3 (N/m, positive down), pitch f5
+//!   (N·m/m, positive bow up). So a real positive f3 pushes the ship down when the crest is at
+//!   G. The Froude–Krylov part (`f*_fk`, the linear incident-wave pressure on the mean wetted
+//!   hull) and the diffraction part (`f*_diff`) are given separately; the time domain computes
+//!   the nonlinear Froude–Krylov force itself and adds only `f*_diff`. This holds at any speed
+//!   and for ω_e of either sign (waves overtaking a ship in following seas).
+//!
+//! # What is where
+//! - [`special`]: E1 of complex argument; [`section2d`]: the 2D heave problem of a section
+//!   (with the zero- and infinite-frequency limits); [`cut`]: sections cut from the mesh;
+//!   [`strip`]: the strip model and its cache; [`wamit`]: reading, writing and converting
+//!   WAMIT .1/.3 files; [`rao`]: the linear frequency-domain RAOs.
+//! - Lewis forms are not used: the close-fit method handles any section shape a mesh cut
+//!   gives, including bulbs, submerged pieces and demi-hulls; what it cannot handle (open
+//!   meshes, separate submerged loops) is refused with the station named.
+//!
+//! Depends on: `hull`, `hydrostatics`, `pressure`, `ship`, nalgebra.
+
+pub mod cut;
+pub mod rao;
+pub mod section2d;
+pub mod special;
+pub mod strip;
+pub mod wamit;
+
+pub use rao::{rao, stiffness, Rao, Stiffness};
+pub use strip::{StripCost, StripModel, StripOptions};
+
+use crate::pressure::{for_each_wetted, BodyMesh, Pose, StillWater, Workspace};
+use crate::ship::Ship;
+use crate::Result;
+use nalgebra::{Complex, Vector3};
+use serde::Serialize;
+
+/// Coefficients of the surge/heave/pitch equations at one wave frequency, speed and heading,
+/// in the conventions of the module docs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Coefficients {
+    /// Wave frequency ω (rad/s).
+    pub omega: f64,
+    /// Encounter frequency |ω − k U cos μ| (rad/s) at which A and B are evaluated.
+    pub omega_e: f64,
+    /// Surge added mass (kg).
+    pub a11: f64,
+    /// Heave added mass (kg).
+    pub a33: f64,
+    /// Heave force per pitch acceleration (kg·m).
+    pub a35: f64,
+    /// Pitch moment per heave acceleration (kg·m).
+    pub a53: f64,
+    /// Added pitch inertia (kg·m²).
+    pub a55: f64,
+    /// Surge damping (N·s/m).
+    pub b11: f64,
+    /// Heave damping (N·s/m).
+    pub b33: f64,
+    /// Heave force per pitch rate (N·s).
+    pub b35: f64,
+    /// Pitch moment per heave velocity (N·s).
+    pub b53: f64,
+    /// Pitch damping (N·m·s).
+    pub b55: f64,
+    /// Froude–Krylov surge force per metre of wave amplitude (N/m).
+    #[serde(serialize_with = "ser_complex")]
+    pub f1_fk: Complex<f64>,
+    /// Froude–Krylov heave force (N/m, positive down).
+    #[serde(serialize_with = "ser_complex")]
+    pub f3_fk: Complex<f64>,
+    /// Froude–Krylov pitch moment about G (N·m/m, positive bow up).
+    #[serde(serialize_with = "ser_complex")]
+    pub f5_fk: Complex<f64>,
+    /// Diffraction surge force (N/m).
+    #[serde(serialize_with = "ser_complex")]
+    pub f1_diff: Complex<f64>,
+    /// Diffraction heave force (N/m, positive down).
+    #[serde(serialize_with = "ser_complex")]
+    pub f3_diff: Complex<f64>,
+    /// Diffraction pitch moment about G (N·m/m, positive bow up).
+    #[serde(serialize_with = "ser_complex")]
+    pub f5_diff: Complex<f64>,
+    /// How they were obtained (method, discretisation, cost, estimates used).
+    pub method: String,
+}
+
+fn ser_complex<S: serde::Serializer>(
+    c: &Complex<f64>,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    [c.re, c.im].serialize(s)
+}
+
+impl Coefficients {
+    /// Total exciting force (Froude–Krylov + diffraction): [surge, heave, pitch].
+    pub fn excitation(&self) -> [Complex<f64>; 3] {
+        [
+            self.f1_fk + self.f1_diff,
+            self.f3_fk + self.f3_diff,
+            self.f5_fk + self.f5_diff,
+        ]
+    }
+}
+
+/// Strip-theory coefficients of `ship` at wave frequency `omega` (rad/s), speed `speed`
+/// (m/s) and heading `heading` (rad). Builds a [`StripModel`] each call: keep one and call
+/// [`StripModel::coefficients`] to reuse the sections and the cache.
+pub fn strip_coefficients(
+    ship: &Ship,
+    omega: f64,
+    speed: f64,
+    heading: f64,
+) -> Result<Coefficients> {
+    StripModel::new(ship)?.coefficients(omega, speed, heading)
+}
+
+/// Linear Froude–Krylov force and moment per metre of wave amplitude: the incident-wave
+/// pressure ρ g e^{−kZ} e^{ik(X − X_G) cos μ} (Z depth) integrated over the wetted mesh at
+/// `pose`, in our conventions: [surge (N/m), heave down (N/m), pitch bow up about G (N·m/m)].
+/// Quadrature: a 7-point degree-5 rule on every wetted piece, split until k·size ≤ 0.5.
+pub fn froude_krylov(
+    body: &BodyMesh,
+    pose: &Pose,
+    rho: f64,
+    g: f64,
+    k: f64,
+    cos_mu: f64,
+) -> [Complex<f64>; 3] {
+    let mut ws = Workspace::default();
+    let gp = pose.g_earth();
+    let mut f = [Complex::new(0.0, 0.0); 3];
+    for_each_wetted(body, pose, &StillWater, &mut ws, |t| {
+        fk_triangle(
+            &[t[0] - gp, t[1] - gp, t[2] - gp],
+            gp.z,
+            k,
+            cos_mu,
+            0,
+            &mut f,
+        );
+    });
+    let s = rho * g;
+    [f[0] * s, f[1] * s, f[2] * s]
+}
+
+/// Dunavant's 7-point rule: (barycentric a, b, weight).
+const DUNAVANT7: [(f64, f64, f64); 3] = [
+    (1.0 / 3.0, 1.0 / 3.0, 0.225),
+    (
+        0.059_715_871_789_770,
+        0.470_142_064_105_115,
+        0.132_394_152_788_506,
+    ),
+    (
+        0.797_426_985_353_087,
+        0.101_286_507_323_456,
+        0.125_939_180_544_827,
+    ),
+];
+
+fn fk_triangle(
+    r: &[Vector3<f64>; 3],
+    zg: f64,
+    k: f64,
+    cos_mu: f64,
+    depth: u32,
+    out: &mut [Complex<f64>; 3],
+) {
+    let size = (r[1] - r[0])
+        .norm()
+        .max((r[2] - r[1]).norm())
+        .max((r[0] - r[2]).norm());
+    if k * size > 0.5 && depth < 6 {
+        let m = [
+            (r[0] + r[1]) * 0.5,
+            (r[1] + r[2]) * 0.5,
+            (r[2] + r[0]) * 0.5,
+        ];
+        for t in [
+            [r[0], m[0], m[2]],
+            [m[0], r[1], m[1]],
+            [m[2], m[1], r[2]],
+            [m[0], m[1], m[2]],
+        ] {
+            fk_triangle(&t, zg, k, cos_mu, depth + 1, out);
+        }
+        return;
+    }
+    let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
+    let mut acc = Complex::new(0.0, 0.0);
+    let mut acc_r = [Complex::new(0.0, 0.0); 3];
+    let mut point = |l: [f64; 3], w: f64| {
+        let p = r[0] * l[0] + r[1] * l[1] + r[2] * l[2];
+        let depth_z = p.z + zg;
+        let v = Complex::from_polar(w * (-k * depth_z).exp(), k * p.x * cos_mu);
+        acc += v;
+        acc_r[0] += v * p.x;
+        acc_r[1] += v * p.y;
+        acc_r[2] += v * p.z;
+    };
+    for (q, &(a, b, w)) in DUNAVANT7.iter().enumerate() {
+        if q == 0 {
+            point([a, a, a], w);
+        } else {
+            point([a, b, b], w);
+            point([b, a, b], w);
+            point([b, b, a], w);
+        }
+    }
+    // F = −∫ p n dS ; M = −∫ p (r × n) dS, y component: z n_x − x n_z.
+    out[0] -= acc * s.x;
+    out[1] -= acc * s.z;
+    out[2] -= acc_r[2] * s.x - acc_r[0] * s.z;
+}
+
+/// The ship at its equilibrium as strip theory and the RAOs see it.
+pub(crate) fn equilibrium(ship: &Ship) -> Result<Pose> {
+    Ok(crate::hydrostatics::hydrostatics(ship)?.0)
+}

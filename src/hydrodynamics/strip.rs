@@ -1,0 +1,466 @@
+//! Strip theory of Salvesen, Tuck & Faltinsen (1970, "Ship motions and sea loads", Trans.
+//! SNAME 78) for heave and pitch with the forward-speed terms, on sections cut from the hull
+//! mesh at its still-water equilibrium and solved by Frank's close-fit method
+//! (`section2d`), with the 2D solutions cached per encounter frequency.
+//!
+//! Radiation (STF Table 1; x from G, forward; ω = encounter frequency; A⁰, B⁰ the zero-speed
+//! integrals ∫a33 dx, ∫b33 dx; optional transom terms with the aftmost section a33ᴬ, b33ᴬ at
+//! x_A):
+//!   A33 = ∫a33 − U/ω² b33ᴬ                B33 = ∫b33 + U a33ᴬ
+//!   A35 = −∫x a33 − U/ω² B⁰ + U/ω² x_A b33ᴬ − U²/ω² a33ᴬ
+//!   B35 = −∫x b33 + U A⁰ − U x_A a33ᴬ − U²/ω² b33ᴬ
+//!   A53 = −∫x a33 + U/ω² B⁰ + U/ω² x_A b33ᴬ
+//!   B53 = −∫x b33 − U A⁰ − U x_A a33ᴬ
+//!   A55 = ∫x² a33 + U²/ω² A⁰ − U/ω² x_A² b33ᴬ + U²/ω² x_A a33ᴬ
+//!   B55 = ∫x² b33 + U²/ω² B⁰ + U x_A² a33ᴬ + U²/ω² x_A b33ᴬ
+//! (STF's axes: heave up, pitch bow down; ours flip both, which leaves every coefficient as it
+//! is.) The transom terms are off by default: they are known to overstate the speed effect
+//! for a transom that runs dry, as DTMB 5415's does at speed.
+//!
+//! Diffraction (STF's h₃ with the 2D heave potential ψ₃ at the encounter frequency): per
+//! unit wave amplitude and length, d₃(x) = ρ g k e^{ikx cos μ} ∫_C ψ₃ e^{kz} n_z dl (heave up,
+//! time factor e^{−iω_e t}); F₃ = ∫d₃ dx; pitch (bow down) F₅ = −∫x d₃ dx + U/(iω_e) ∫d₃ dx.
+//! Froude–Krylov: the linear incident-wave pressure integrated exactly over the wetted mesh
+//! (surge, heave and the full pitch moment about G). Surge: A11 from Lamb's k₁ of the prolate
+//! spheroid with the ship's length and twice its displaced volume (the double body); B11 from
+//! the Haskind–Newman relation with a cos θ directional pattern of the surge exciting force,
+//! B11 = k ω |X₁|²/(4 ρ g²); surge diffraction by the long-wave (G. I. Taylor) estimate
+//! f₁ᴰ = (A11/ρ∇) f₁ᶠᴷ. All three are estimates, small beside the inertia and the
+//! Froude–Krylov force, and are said so in `method`.
+//! Depends on: `cut`, `section2d`, `hydrostatics`, `pressure`, `ship`.
+
+use super::cut::{cut_section, CutSection};
+use super::section2d::{HeaveSolution, Section2d};
+use super::{froude_krylov, Coefficients};
+use crate::hydrostatics::hydrostatics;
+use crate::pressure::{BodyMesh, Pose};
+use crate::ship::Ship;
+use crate::{Error, Result};
+use nalgebra::Complex;
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+type C = Complex<f64>;
+
+/// Discretisation and options of the strip model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StripOptions {
+    /// Number of strips along the wetted length (sections at their midpoints).
+    pub stations: usize,
+    /// Segments per half-section (about; polyline vertices are kept).
+    pub segments: usize,
+    /// Add STF's transom terms.
+    pub transom_terms: bool,
+    /// Lowest encounter frequency (rad/s) the 2D problems are solved at; below it the
+    /// coefficients of this frequency are used (the 2D heave added mass diverges as ω_e → 0).
+    pub min_encounter_frequency: f64,
+}
+
+impl Default for StripOptions {
+    fn default() -> Self {
+        StripOptions {
+            stations: 25,
+            segments: 20,
+            transom_terms: false,
+            min_encounter_frequency: 0.05,
+        }
+    }
+}
+
+/// One strip: its section and where it is.
+#[derive(Clone, Debug)]
+pub struct Station {
+    /// Hull-frame x of the section (m).
+    pub x_hull: f64,
+    /// x from G, forward (m).
+    pub x: f64,
+    /// Strip width (m).
+    pub dx: f64,
+    /// Immersed section area (m²).
+    pub area: f64,
+    /// Waterline beam (m).
+    pub beam: f64,
+    /// Local draft (m).
+    pub draft: f64,
+    /// The discretised section (None: nothing immersed).
+    pub section: Option<Section2d>,
+}
+
+/// How much work the model has done.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StripCost {
+    /// Number of 2D section solves so far.
+    pub solves_2d: usize,
+    /// Number of encounter frequencies in the cache.
+    pub cached_frequencies: usize,
+    /// Time spent in the 2D solves (s); None where there is no clock (wasm).
+    pub solve_seconds: Option<f64>,
+}
+
+/// Strip-theory model of one ship at one loading: the sections are extracted once, the
+/// sectional 2D solutions are cached per encounter frequency (item 5 of issue 4).
+pub struct StripModel {
+    name: String,
+    options: StripOptions,
+    rho: f64,
+    g: f64,
+    volume: f64,
+    length: f64,
+    stations: Vec<Station>,
+    transom: Option<Station>,
+    body: BodyMesh,
+    pose: Pose,
+    k1: f64,
+    cache: Mutex<HashMap<u64, Arc<Vec<Option<HeaveSolution>>>>>,
+    solves: AtomicUsize,
+    nanos: AtomicUsize,
+}
+
+impl std::fmt::Debug for StripModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("StripModel")
+            .field("name", &self.name)
+            .field("options", &self.options)
+            .field("stations", &self.stations.len())
+            .finish()
+    }
+}
+
+impl StripModel {
+    /// Build with the default options.
+    pub fn new(ship: &Ship) -> Result<StripModel> {
+        StripModel::with_options(ship, StripOptions::default())
+    }
+
+    /// Build: find the equilibrium, cut the sections, discretise them.
+    pub fn with_options(ship: &Ship, options: StripOptions) -> Result<StripModel> {
+        let name = ship.hull.name.clone();
+        if options.stations < 3 || options.segments < 4 {
+            return Err(Error::HullGeometry {
+                name,
+                reason: format!(
+                    "strip theory needs at least 3 stations and 4 segments per section (asked {} and {})",
+                    options.stations, options.segments
+                ),
+            });
+        }
+        let (pose, table) = hydrostatics(ship)?;
+        let z_wl = |x: f64| {
+            let (st, ct) = pose.trim.sin_cos();
+            ship.kg + (pose.z_g - st * (x - ship.lcg)) / ct
+        };
+        let (x0, x1) = wetted_extent(ship, &z_wl);
+        if x1 <= x0 {
+            return Err(Error::HullGeometry {
+                name,
+                reason: "no wetted length at the equilibrium".into(),
+            });
+        }
+        let dx = (x1 - x0) / options.stations as f64;
+        let make = |x: f64, width: f64| -> Result<Station> {
+            let cut: CutSection = cut_section(&ship.hull.mesh, x, z_wl(x), &name)?;
+            let section = if cut.is_empty() || cut.area() <= 1e-6 * table.midship_area_m2 {
+                None
+            } else {
+                Some(cut.to_section2d(&name, options.segments)?)
+            };
+            Ok(Station {
+                x_hull: x,
+                x: x - ship.lcg,
+                dx: width,
+                area: cut.area(),
+                beam: 2.0 * cut.half_beam(),
+                draft: cut.draft(),
+                section,
+            })
+        };
+        let mut stations = Vec::with_capacity(options.stations);
+        for i in 0..options.stations {
+            stations.push(make(x0 + (i as f64 + 0.5) * dx, dx)?);
+        }
+        // The transom section: just forward of the aft end of the wetted length.
+        let transom = make(x0 + 1e-3 * dx, 0.0)?;
+        let transom = transom.section.as_ref().map(|_| transom.clone());
+        let length = x1 - x0;
+        let k1 = lamb_k1(length, 2.0 * table.volume_m3);
+        Ok(StripModel {
+            name,
+            options,
+            rho: ship.rho,
+            g: ship.g,
+            volume: table.volume_m3,
+            length,
+            stations,
+            transom,
+            body: ship.body.clone(),
+            pose,
+            k1,
+            cache: Mutex::new(HashMap::new()),
+            solves: AtomicUsize::new(0),
+            nanos: AtomicUsize::new(0),
+        })
+    }
+
+    /// The strips.
+    pub fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    /// The equilibrium pose the sections were cut at.
+    pub fn pose(&self) -> Pose {
+        self.pose
+    }
+
+    /// Work done so far.
+    pub fn cost(&self) -> StripCost {
+        let n = self.solves.load(Ordering::Relaxed);
+        StripCost {
+            solves_2d: n,
+            cached_frequencies: self.cache.lock().map(|c| c.len()).unwrap_or(0),
+            solve_seconds: if cfg!(target_arch = "wasm32") {
+                None
+            } else {
+                Some(self.nanos.load(Ordering::Relaxed) as f64 * 1e-9)
+            },
+        }
+    }
+
+    /// Solve (or fetch) every section at encounter frequency `sigma` (rad/s).
+    pub fn sectional(&self, sigma: f64) -> Result<Arc<Vec<Option<HeaveSolution>>>> {
+        let key = sigma.to_bits();
+        if let Some(v) = self.cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+            return Ok(v);
+        }
+        let kk = sigma * sigma / self.g;
+        let clock = Clock::start();
+        let mut out = Vec::with_capacity(self.stations.len() + 1);
+        for st in self.stations.iter().chain(self.transom.iter()) {
+            out.push(match &st.section {
+                Some(s) => Some(s.solve_heave(kk).map_err(|e| match e {
+                    Error::NoConvergence(m) => Error::NoConvergence(format!(
+                        "{}: section at x = {:.3} m: {m}",
+                        self.name, st.x_hull
+                    )),
+                    other => other,
+                })?),
+                None => None,
+            });
+        }
+        let n = out.iter().filter(|s| s.is_some()).count();
+        self.solves.fetch_add(n, Ordering::Relaxed);
+        self.nanos.fetch_add(clock.nanos(), Ordering::Relaxed);
+        let arc = Arc::new(out);
+        if let Ok(mut c) = self.cache.lock() {
+            c.insert(key, arc.clone());
+        }
+        Ok(arc)
+    }
+
+    /// Coefficients at wave frequency `omega` (rad/s), ship speed `speed` (m/s) and heading
+    /// `heading` (rad; π head sea, 0 following sea), in the conventions of the module docs.
+    pub fn coefficients(&self, omega: f64, speed: f64, heading: f64) -> Result<Coefficients> {
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(Error::field(
+                "omega",
+                omega,
+                "wave frequency must be > 0 rad/s",
+            ));
+        }
+        if !speed.is_finite() {
+            return Err(Error::field("speed", speed, "must be finite"));
+        }
+        let (rho, g, u) = (self.rho, self.g, speed);
+        let k = omega * omega / g;
+        let cmu = heading.cos();
+        let we = omega - k * u * cmu;
+        let sigma_true = we.abs();
+        let sigma = sigma_true.max(self.options.min_encounter_frequency);
+        // Spatial factor of the incident wave in the e^{−iσt} problem; conjugate at the end
+        // when the waves overtake the ship faster than it meets them (ω_e < 0).
+        let dir = if we >= 0.0 { cmu } else { -cmu };
+        let sols = self.sectional(sigma)?;
+        let mut a0 = 0.0;
+        let mut b0 = 0.0;
+        let mut ax = 0.0;
+        let mut bx = 0.0;
+        let mut axx = 0.0;
+        let mut bxx = 0.0;
+        let mut d3 = C::new(0.0, 0.0);
+        let mut d3x = C::new(0.0, 0.0);
+        for (st, sol) in self.stations.iter().zip(sols.iter()) {
+            let (Some(sec), Some(sol)) = (&st.section, sol) else {
+                continue;
+            };
+            let a = sol.added_mass(rho);
+            let b = sol.damping(rho, g);
+            let w = st.dx;
+            a0 += a * w;
+            b0 += b * w;
+            ax += st.x * a * w;
+            bx += st.x * b * w;
+            axx += st.x * st.x * a * w;
+            bxx += st.x * st.x * b * w;
+            let h = C::from_polar(rho * g * k, k * dir * st.x) * sec.diffraction_integral(sol, k);
+            d3 += h * w;
+            d3x += h * (st.x * w);
+        }
+        let uw2 = u / (sigma * sigma); // U/ω²
+        let uu2 = (u / sigma).powi(2); // U²/ω²
+        let mut a33 = a0;
+        let mut b33 = b0;
+        let mut a35 = -ax - uw2 * b0;
+        let mut b35 = -bx + u * a0;
+        let mut a53 = -ax + uw2 * b0;
+        let mut b53 = -bx - u * a0;
+        let mut a55 = axx + uu2 * a0;
+        let mut b55 = bxx + uu2 * b0;
+        let i = C::new(0.0, 1.0);
+        let speed_term = C::new(u, 0.0) / (i * sigma);
+        let mut f3_up = d3;
+        let mut f5_down = -d3x + speed_term * d3;
+        let mut notes = Vec::new();
+        if self.options.transom_terms && u != 0.0 {
+            if let (Some(tr), Some(Some(sol))) = (&self.transom, sols.last()) {
+                let (aa, ba, xa) = (sol.added_mass(rho), sol.damping(rho, g), tr.x);
+                a33 += -uw2 * ba;
+                b33 += u * aa;
+                a35 += uw2 * xa * ba - uu2 * aa;
+                b35 += -u * xa * aa - uu2 * ba;
+                a53 += uw2 * xa * ba;
+                b53 += -u * xa * aa;
+                a55 += -uw2 * xa * xa * ba + uu2 * xa * aa;
+                b55 += u * xa * xa * aa + uu2 * xa * ba;
+                if let Some(sec) = &tr.section {
+                    let ha =
+                        C::from_polar(rho * g * k, k * dir * xa) * sec.diffraction_integral(sol, k);
+                    // STF's transom term ρα (U/iω) h^A, written for e^{−iωt}.
+                    f3_up += -speed_term * ha;
+                    f5_down += speed_term * ha * xa;
+                }
+                notes.push("with STF transom terms".to_string());
+            }
+        }
+        let (mut f3_diff, mut f5_diff) = (-f3_up, -f5_down);
+        if we < 0.0 {
+            f3_diff = f3_diff.conj();
+            f5_diff = f5_diff.conj();
+        }
+        let fk = froude_krylov(&self.body, &self.pose, rho, g, k, cmu);
+        let rho_v = rho * self.volume;
+        let a11 = self.k1 * rho_v;
+        let f1_diff = fk[0] * (a11 / rho_v);
+        // B11 by Haskind–Newman at the encounter frequency, head-sea excitation at K = σ²/g.
+        let kk = sigma * sigma / g;
+        let x1 = froude_krylov(&self.body, &self.pose, rho, g, kk, -1.0)[0] * (1.0 + a11 / rho_v);
+        let b11 = kk * sigma * x1.norm_sqr() / (4.0 * rho * g * g);
+        if sigma_true < self.options.min_encounter_frequency {
+            notes.push(format!(
+                "encounter frequency {sigma_true:.4} rad/s below {:.3}: coefficients of {:.3} rad/s used",
+                self.options.min_encounter_frequency, self.options.min_encounter_frequency
+            ));
+        }
+        let nsec = self.stations.iter().filter(|s| s.section.is_some()).count();
+        let segs = self
+            .stations
+            .iter()
+            .filter_map(|s| s.section.as_ref())
+            .map(|s| s.hull.len())
+            .sum::<usize>() as f64
+            / nsec.max(1) as f64;
+        let cost = self.cost();
+        let method = format!(
+            "strip theory (Salvesen–Tuck–Faltinsen 1970{}), Frank close-fit 2D heave with the free-surface Green function and an interior-waterline lid (no irregular frequencies): {nsec} sections × {segs:.0} segments over {:.2} m; Froude–Krylov by pressure integration on the wetted mesh; A11 = {:.4} ρ∇ (Lamb's k1, prolate spheroid of the double body), B11 Haskind–Newman estimate, surge diffraction long-wave estimate (A11/ρ∇)·FK; {} 2D solves so far{}{}",
+            if self.options.transom_terms { ", transom terms" } else { ", no transom terms" },
+            self.length,
+            self.k1,
+            cost.solves_2d,
+            cost.solve_seconds.map(|s| format!(" in {:.1} ms", s * 1e3)).unwrap_or_default(),
+            if notes.is_empty() { String::new() } else { format!("; {}", notes.join("; ")) },
+        );
+        Ok(Coefficients {
+            omega,
+            omega_e: sigma_true,
+            a11,
+            a33,
+            a35,
+            a53,
+            a55,
+            b11,
+            b33,
+            b35,
+            b53,
+            b55,
+            f1_fk: fk[0],
+            f3_fk: fk[1],
+            f5_fk: fk[2],
+            f1_diff,
+            f3_diff,
+            f5_diff,
+            method,
+        })
+    }
+}
+
+/// Wetted extent in hull x (m): the x range of the mesh below the local waterline.
+fn wetted_extent(ship: &Ship, z_wl: &dyn Fn(f64) -> f64) -> (f64, f64) {
+    let mesh = &ship.hull.mesh;
+    let (mut x0, mut x1) = (f64::INFINITY, f64::NEG_INFINITY);
+    for i in 0..mesh.triangles.len() {
+        let c = mesh.corners(i);
+        let h = [
+            z_wl(c[0].x) - c[0].z,
+            z_wl(c[1].x) - c[1].z,
+            z_wl(c[2].x) - c[2].z,
+        ];
+        if h.iter().all(|v| *v <= 0.0) {
+            continue;
+        }
+        crate::hull::clip::clip_triangle(&c, h, |t| {
+            for p in t {
+                x0 = x0.min(p.x);
+                x1 = x1.max(p.x);
+            }
+        });
+    }
+    (x0, x1)
+}
+
+/// Lamb's longitudinal added-mass coefficient k₁ of a prolate spheroid of length `l` and
+/// volume `v` (Lamb 1932, §373): e the eccentricity, α₀ = 2(1 − e²)/e³ (½ ln((1+e)/(1−e)) − e),
+/// k₁ = α₀/(2 − α₀).
+pub fn lamb_k1(l: f64, v: f64) -> f64 {
+    let a = 0.5 * l;
+    let b = (3.0 * v / (4.0 * std::f64::consts::PI * a)).sqrt();
+    if b >= a {
+        return 0.5; // sphere or oblate: the sphere's value
+    }
+    let e = (1.0 - (b / a).powi(2)).sqrt();
+    let alpha0 = 2.0 * (1.0 - e * e) / e.powi(3) * (0.5 * ((1.0 + e) / (1.0 - e)).ln() - e);
+    alpha0 / (2.0 - alpha0)
+}
+
+/// A monotonic clock where there is one.
+struct Clock {
+    #[cfg(not(target_arch = "wasm32"))]
+    start: std::time::Instant,
+}
+
+impl Clock {
+    fn start() -> Clock {
+        Clock {
+            #[cfg(not(target_arch = "wasm32"))]
+            start: std::time::Instant::now(),
+        }
+    }
+    fn nanos(&self) -> usize {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.start.elapsed().as_nanos() as usize
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            0
+        }
+    }
+}
