@@ -755,3 +755,142 @@ pub fn coefficients(
     }
     Ok(out)
 }
+
+/// Output of `rao`.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct RaoOut {
+    /// Wave frequency (rad/s).
+    pub omega_rad_s: Vec<f64>,
+    /// Encounter frequency (rad/s).
+    pub omega_e_rad_s: Vec<f64>,
+    /// Heave amplitude per wave amplitude, from the linear equations.
+    pub heave_per_a: Vec<f64>,
+    /// Pitch amplitude per wave slope k a, from the linear equations.
+    pub pitch_per_ka: Vec<f64>,
+    /// Heave phase (deg) relative to the wave crest at G, heave down positive.
+    pub heave_phase_deg: Vec<f64>,
+    /// Pitch phase (deg) relative to the wave crest at G, bow up positive.
+    pub pitch_phase_deg: Vec<f64>,
+    /// The same from the time domain (Fourier coefficient at ω_e of the simulated motion
+    /// over the last whole encounter periods), when asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<TimeDomainRao>,
+    /// Source of the coefficients.
+    pub method: String,
+}
+
+/// RAOs read off simulations.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct TimeDomainRao {
+    /// Heave amplitude per wave amplitude.
+    pub heave_per_a: Vec<f64>,
+    /// Pitch amplitude per wave slope.
+    pub pitch_per_ka: Vec<f64>,
+    /// Wave steepness H/λ of the runs.
+    pub steepness: f64,
+}
+
+/// Amplitude of the component at `omega` (rad/s) of a series over its last `periods` whole
+/// periods: |2/T ∫ x e^{iωt} dt| by the trapezoid rule (spectrally accurate for a smooth
+/// periodic signal over whole periods: this is one DFT bin, exactly at the frequency).
+pub fn harmonic_amplitude(t: &[f64], x: &[f64], omega: f64, periods: f64) -> f64 {
+    let span = periods * 2.0 * std::f64::consts::PI / omega;
+    let t_end = *t.last().unwrap_or(&0.0);
+    let t0 = t_end - span;
+    let (mut re, mut im) = (0.0, 0.0);
+    for i in 1..t.len() {
+        if t[i - 1] < t0 {
+            continue;
+        }
+        let dt = t[i] - t[i - 1];
+        let f = |j: usize| (x[j] * (omega * t[j]).cos(), x[j] * (omega * t[j]).sin());
+        let (a, b) = (f(i - 1), f(i));
+        re += 0.5 * (a.0 + b.0) * dt;
+        im += 0.5 * (a.1 + b.1) * dt;
+    }
+    let scale = 2.0 / (t_end - t.iter().copied().find(|&ti| ti >= t0).unwrap_or(t0));
+    scale * (re * re + im * im).sqrt()
+}
+
+/// `heelwave rao`: heave and pitch RAOs from the linear equations with the scenario's
+/// coefficients (`strip` or a WAMIT path) at its speed and heading (head sea without a wave),
+/// and with `time_domain` the same read off simulations of the nonlinear model at the
+/// scenario's wave steepness (default 1/50), no heeling moment.
+pub fn rao(
+    scenario: &Scenario,
+    range: &OmegaRange,
+    time_domain: bool,
+    read: HullReader,
+) -> Result<RaoOut> {
+    let omegas = range.values()?;
+    let (ship, _) = resolve(scenario, read)?;
+    let heading = scenario
+        .wave
+        .as_ref()
+        .map(|w| w.heading_deg)
+        .unwrap_or(180.0)
+        .to_radians();
+    let speed = scenario.speed_m_s;
+    if scenario.hydrodynamics != "strip" {
+        return Err(Error::field(
+            "hydrodynamics",
+            format!("\"{}\"", scenario.hydrodynamics),
+            "the linear RAOs need `strip` (WAMIT results: use the coefficients command)",
+        ));
+    }
+    let model = crate::hydrodynamics::StripModel::new(&ship)?;
+    let raos = crate::hydrodynamics::rao(
+        &ship,
+        |w| model.coefficients(w, speed, heading),
+        &omegas,
+        speed,
+        heading,
+    )?;
+    let mut out = RaoOut {
+        omega_rad_s: omegas.clone(),
+        omega_e_rad_s: raos.iter().map(|r| r.omega_e.abs()).collect(),
+        heave_per_a: raos.iter().map(|r| r.heave_per_a).collect(),
+        pitch_per_ka: raos.iter().map(|r| r.pitch_per_ka).collect(),
+        heave_phase_deg: raos.iter().map(|r| r.heave_phase_deg).collect(),
+        pitch_phase_deg: raos.iter().map(|r| r.pitch_phase_deg).collect(),
+        time_domain: None,
+        method: model.coefficients(omegas[0], speed, heading)?.method,
+    };
+    if time_domain {
+        let steep = scenario
+            .wave
+            .as_ref()
+            .and_then(|w| w.steepness)
+            .unwrap_or(0.02);
+        let mut td = TimeDomainRao {
+            steepness: steep,
+            ..TimeDomainRao::default()
+        };
+        for (&w, r) in omegas.iter().zip(&raos) {
+            let we = r.omega_e.abs();
+            let mut s = scenario.clone();
+            s.wave = Some(crate::scenario::Wave {
+                omega_rad_s: w,
+                height_m: None,
+                steepness: Some(steep),
+                heading_deg: heading.to_degrees(),
+            });
+            s.heeling.lever_m = Some(0.0);
+            s.duration_s = 8.0 * 2.0 * std::f64::consts::PI / we;
+            let sim = simulate(&s, read)?;
+            let a = 0.5 * steep * 2.0 * std::f64::consts::PI / r.k;
+            let heave = harmonic_amplitude(&sim.series.t_s, &sim.series.heave_m, we, 6.0);
+            let pitch: Vec<f64> = sim
+                .series
+                .pitch_deg
+                .iter()
+                .map(|p| p.to_radians())
+                .collect();
+            let pitch = harmonic_amplitude(&sim.series.t_s, &pitch, we, 6.0);
+            td.heave_per_a.push(heave / a);
+            td.pitch_per_ka.push(pitch / (r.k * a));
+        }
+        out.time_domain = Some(td);
+    }
+    Ok(out)
+}

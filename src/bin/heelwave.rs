@@ -69,6 +69,17 @@ mod cli {
             #[arg(long, default_value = "0.3:1.3:0.1")]
             omega: String,
         },
+        /// Heave and pitch RAOs: linear, and with --time-domain from simulations.
+        Rao {
+            #[command(flatten)]
+            common: Common,
+            /// Wave frequencies FROM:TO:STEP (rad/s).
+            #[arg(long, default_value = "0.3:1.3:0.1")]
+            omega: String,
+            /// Also read the RAOs off time-domain simulations.
+            #[arg(long)]
+            time_domain: bool,
+        },
         /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
         MakeHulls {
             /// Folder with dtmb5415_sections_L142.0.csv.
@@ -255,6 +266,27 @@ mod cli {
                 };
                 print(
                     &api::coefficients(&read_scenario(&common.scenario)?, &range, Some(reader))?,
+                    common.csv,
+                )
+            }
+            Command::Rao {
+                common,
+                omega,
+                time_domain,
+            } => {
+                let r = crest_range(&omega, true)?;
+                let range = api::OmegaRange {
+                    from: r.from,
+                    to: r.to,
+                    step: r.step,
+                };
+                print(
+                    &api::rao(
+                        &read_scenario(&common.scenario)?,
+                        &range,
+                        time_domain,
+                        Some(reader),
+                    )?,
                     common.csv,
                 )
             }
