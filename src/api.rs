@@ -227,6 +227,48 @@ impl Series {
     }
 }
 
+/// Loads along a simulation's series, split by origin (Earth axes, heave force positive
+/// down, pitch moment positive bow up, roll moment about the body x axis): for checking the
+/// radiation and diffraction terms and the pressure integral.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Loads {
+    /// Hydrostatic + Froude–Krylov heave force (N), weight not included.
+    pub pressure_heave_n: Vec<f64>,
+    /// Hydrostatic + Froude–Krylov pitch moment (N·m).
+    pub pressure_pitch_n_m: Vec<f64>,
+    /// Hydrostatic + Froude–Krylov roll moment (N·m).
+    pub pressure_roll_n_m: Vec<f64>,
+    /// Radiation (damping and speed-restoring) heave force (N).
+    pub radiation_heave_n: Vec<f64>,
+    /// Radiation pitch moment (N·m).
+    pub radiation_pitch_n_m: Vec<f64>,
+    /// Diffraction surge force (N).
+    pub diffraction_surge_n: Vec<f64>,
+    /// Diffraction heave force (N).
+    pub diffraction_heave_n: Vec<f64>,
+    /// Diffraction pitch moment (N·m).
+    pub diffraction_pitch_n_m: Vec<f64>,
+    /// Roll damping moment (N·m).
+    pub roll_damping_n_m: Vec<f64>,
+    /// Surge control force (N).
+    pub control_surge_n: Vec<f64>,
+}
+
+impl Loads {
+    fn push(&mut self, l: &crate::dynamics::LoadBreakdown) {
+        self.pressure_heave_n.push(l.pressure[1]);
+        self.pressure_pitch_n_m.push(l.pressure[3]);
+        self.pressure_roll_n_m.push(l.pressure[2]);
+        self.radiation_heave_n.push(l.radiation_damping[1]);
+        self.radiation_pitch_n_m.push(l.radiation_damping[2]);
+        self.diffraction_surge_n.push(l.diffraction[0]);
+        self.diffraction_heave_n.push(l.diffraction[1]);
+        self.diffraction_pitch_n_m.push(l.diffraction[2]);
+        self.roll_damping_n_m.push(l.roll_damping);
+        self.control_surge_n.push(l.control);
+    }
+}
+
 /// Wave elevation along the hull at the moment's onset.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct WaveProfile {
@@ -283,6 +325,8 @@ pub struct SimulationOut {
     pub stats: StatsOut,
     /// Time series.
     pub series: Series,
+    /// The loads along the same times, by origin.
+    pub loads: Loads,
     /// Wave along the hull at the onset.
     pub wave_profile: WaveProfile,
     /// What was assumed or left out.
@@ -312,11 +356,15 @@ pub fn simulate(scenario: &Scenario, read: HullReader) -> Result<SimulationOut> 
     let y_on = settled.state_at(t_on);
     let resp = respond(&case, t_on, y_on, true, false)?;
     let mut series = Series::default();
+    let mut loads = Loads::default();
+    // The loads at each sample, from the same model the integrator ran (for export/checks).
+    let mut model = case.model(case.schedule(t_on));
     for s in startup_samples(&settled, t_on)
         .iter()
         .chain(resp.samples.iter())
     {
         series.push(series_row(&case, s));
+        loads.push(&model.loads(s.0, &s.1));
     }
     let profile = wave_profile(&case, t_on, &y_on, 41);
     let mut stats = settled.stats;
@@ -346,6 +394,7 @@ pub fn simulate(scenario: &Scenario, read: HullReader) -> Result<SimulationOut> 
         hydrodynamics: case.hydro_method.clone(),
         stats: stats.into(),
         series,
+        loads,
         wave_profile: WaveProfile {
             x_m: profile.iter().map(|p| p.0).collect(),
             elevation_m: profile.iter().map(|p| p.1).collect(),
