@@ -178,3 +178,110 @@ pub fn draw_gz(canvas_id: &str, gz: JsValue, heeling: JsValue) -> Result<(), JsV
     };
     crate::plot::draw_gz(&canvas_area(canvas_id)?, &gz, h.as_ref()).map_err(js_error)
 }
+
+// ---- The page's charts (issue 5): each draws into `<canvas id=canvas_id>` with the canvas's
+// own pixel size; `scale` (default 1) multiplies text, margins and lines, and the page passes
+// its device pixel ratio so the charts stay readable on phones and sharp on 2× screens. The
+// inputs are the plain objects the other functions return, passed back as they are.
+
+fn chart_style(scale: Option<f64>) -> crate::plot::Style {
+    crate::plot::Style::new(scale.unwrap_or(1.0))
+}
+
+fn chart_input<T: serde::de::DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsValue> {
+    if value.is_undefined() || value.is_null() {
+        return Err(js_error(format!("{what}: missing")));
+    }
+    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(format!("{what}: {e}")))
+}
+
+/// `drawRoll(canvasId, simulation, scale)`: roll time history of a `simulate()` result with
+/// the onset, the static angle and the dynamic-angle peak marked.
+#[wasm_bindgen(js_name = drawRoll)]
+pub fn draw_roll(canvas_id: &str, simulation: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let sim: crate::plot::SimulationView = chart_input(simulation, "simulation")?;
+    crate::plot::draw_roll(&canvas_area(canvas_id)?, &sim, &chart_style(scale)).map_err(js_error)
+}
+
+/// `drawMotions(canvasId, simulation, scale)`: heave and pitch of a `simulate()` result.
+#[wasm_bindgen(js_name = drawMotions)]
+pub fn draw_motions(
+    canvas_id: &str,
+    simulation: JsValue,
+    scale: Option<f64>,
+) -> Result<(), JsValue> {
+    let sim: crate::plot::SimulationView = chart_input(simulation, "simulation")?;
+    crate::plot::draw_motions(&canvas_area(canvas_id)?, &sim, &chart_style(scale)).map_err(js_error)
+}
+
+/// `drawSweep(canvasId, runs, scale)`: dynamic angle against crest position for an array of
+/// named runs `{name, crest_position[], dynamic_angle_deg[], capsized[],
+/// energy_balance_dynamic_angle_deg}` (a `sweep()` result with a `name` added).
+#[wasm_bindgen(js_name = drawSweep)]
+pub fn draw_sweep(canvas_id: &str, runs: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let runs: Vec<crate::plot::SweepRun> = if runs.is_undefined() || runs.is_null() {
+        Vec::new()
+    } else {
+        chart_input(runs, "sweep runs")?
+    };
+    crate::plot::draw_sweep(&canvas_area(canvas_id)?, &runs, &chart_style(scale)).map_err(js_error)
+}
+
+/// `drawWaveProfile(canvasId, simulation, hydrostatics, outline, scale)`: the wave along the
+/// hull at the onset with the hull (a `hullOutline()` result floated at the `hydrostatics()`
+/// drafts and moved by the heave and pitch at the onset) and the crest position.
+#[wasm_bindgen(js_name = drawWaveProfile)]
+pub fn draw_wave_profile(
+    canvas_id: &str,
+    simulation: JsValue,
+    hydrostatics: JsValue,
+    outline: JsValue,
+    scale: Option<f64>,
+) -> Result<(), JsValue> {
+    let sim: crate::plot::SimulationView = chart_input(simulation, "simulation")?;
+    let fl: crate::plot::FloatingView = chart_input(hydrostatics, "hydrostatics")?;
+    let ol: crate::plot::HullOutline = chart_input(outline, "hull outline")?;
+    crate::plot::draw_wave_profile(
+        &canvas_area(canvas_id)?,
+        &sim,
+        &fl,
+        &ol,
+        &chart_style(scale),
+    )
+    .map_err(js_error)
+}
+
+/// `drawGzStyled(canvasId, gz, heeling, scale)`: `drawGz` with the page's sizing and the
+/// legend below the plot.
+#[wasm_bindgen(js_name = drawGzStyled)]
+pub fn draw_gz_styled(
+    canvas_id: &str,
+    gz: JsValue,
+    heeling: JsValue,
+    scale: Option<f64>,
+) -> Result<(), JsValue> {
+    let gz: crate::hydrostatics::GzCurve = chart_input(gz, "gz")?;
+    let h: Option<crate::hydrostatics::Heeling> = if heeling.is_undefined() || heeling.is_null() {
+        None
+    } else {
+        Some(chart_input(heeling, "heeling")?)
+    };
+    crate::plot::draw_gz_styled(
+        &canvas_area(canvas_id)?,
+        &gz,
+        h.as_ref(),
+        &chart_style(scale),
+    )
+    .map_err(js_error)
+}
+
+/// `hullOutline(scenario)`: the side outline of the scenario's hull (keel and deck lines at
+/// 81 stations), its name, Lpp, AP, depth, panels and the design loading its file carries
+/// (`particulars`, null for a bare mesh): what the wave-profile chart draws and what the
+/// page's form shows as the hull's own values.
+#[wasm_bindgen(js_name = hullOutline)]
+pub fn hull_outline(scenario: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let hull = s.load_hull(None).map_err(js_error)?;
+    to_js(&crate::plot::hull_outline(&hull, 81))
+}

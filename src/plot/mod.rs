@@ -3,6 +3,20 @@
 //! Each takes the serde results of `api` and a drawing area; labels carry units.
 //! Depends on: plotters, `hydrostatics` (result types).
 
+pub mod data;
+pub mod profile;
+pub mod roll;
+pub mod stability;
+pub mod style;
+pub mod sweep;
+
+pub use data::{FloatingView, ProfileView, SeriesView, SimulationView, SweepRun};
+pub use profile::{draw_wave_profile, hull_outline, HullOutline};
+pub use roll::{draw_motions, draw_roll};
+pub use stability::draw_gz_styled;
+pub use style::Style;
+pub use sweep::draw_sweep;
+
 use crate::hydrostatics::{GzCurve, Heeling};
 use plotters::coord::Shift;
 use plotters::prelude::*;

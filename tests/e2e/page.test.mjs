@@ -1,20 +1,26 @@
 // End-to-end test of the heelwave page: Debian's Chromium (playwright-core, no browser
-// download) against www/ served on loopback. Saves screenshots in tests/e2e/screenshots/.
+// download) against www/ served on loopback. The numbers the page shows are checked against
+// the same cases computed through the wasm module in Node. Saves screenshots in
+// tests/e2e/screenshots/ (gitignored) for a person to look at.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
 import { serve } from './serve.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const www = path.resolve(here, '../../www');
 const shots = path.join(here, 'screenshots');
-let server, browser;
+const CHARTS = ['chart-roll', 'chart-motions', 'chart-sweep', 'chart-gz', 'chart-profile'];
+let server, browser, hw;
 
 before(async () => {
-  assert.ok(fs.existsSync(path.join(www, 'pkg/heelwave_bg.wasm')), 'build the wasm first (scripts/build-wasm.sh)');
+  const wasm = path.join(www, 'pkg/heelwave_bg.wasm');
+  assert.ok(fs.existsSync(wasm), 'build the wasm first (scripts/build-wasm.sh)');
+  hw = await import(pathToFileURL(path.join(www, 'pkg/heelwave.js')).href);
+  await hw.default({ module_or_path: fs.readFileSync(wasm) });
   fs.mkdirSync(shots, { recursive: true });
   server = await serve(www);
   browser = await chromium.launch({
@@ -29,18 +35,36 @@ after(async () => {
   await server?.close();
 });
 
-async function openPage(viewport = { width: 1200, height: 900 }) {
-  const page = await browser.newPage({ viewport });
+/** A fresh page (own context: own localStorage) that records errors and foreign requests. */
+async function openPage({ viewport = { width: 1280, height: 900 }, url = server.url, scale = 1 } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: scale });
+  const page = await context.newPage();
   const errors = [];
+  const foreign = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(server.url);
-  return { page, errors };
+  page.on('request', (r) => { if (!r.url().startsWith(server.url) && !r.url().startsWith('blob:')) foreign.push(r.url()); });
+  page.on('dialog', (d) => { errors.push(`dialog: ${d.message()}`); d.dismiss(); });
+  await page.goto(url);
+  const done = async () => {
+    assert.deepEqual(errors, [], 'no console errors');
+    assert.deepEqual(foreign, [], 'no requests beyond the page\'s own files');
+    await context.close();
+  };
+  return { page, errors, done };
+}
+
+const status = (page) => page.textContent('#status');
+
+async function waitStatus(page, prefix, timeout = 60000) {
+  await page.waitForFunction((p) => document.getElementById('status').textContent.startsWith(p), prefix, { timeout });
+  return status(page);
 }
 
 async function nonBlankPixels(page, id) {
   return page.evaluate((id) => {
     const c = document.getElementById(id);
+    if (!c.width || !c.height) return 0;
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let n = 0;
     for (let i = 0; i < d.length; i += 4) if (d[i] < 200 || d[i + 1] < 200 || d[i + 2] < 200) n++;
@@ -48,17 +72,331 @@ async function nonBlankPixels(page, id) {
   }, id);
 }
 
-test('the page loads the default DTMB 5415 case and shows its hydrostatics and GZ curve', async () => {
-  const { page, errors } = await openPage();
-  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Ready'), null, { timeout: 30000 });
+/** The number in a result box whose label starts with `label`. */
+async function boxNumber(page, list, label) {
+  return page.evaluate(([list, label]) => {
+    for (const div of document.querySelectorAll(`#${list} div`)) {
+      if (div.querySelector('dt').textContent.startsWith(label)) {
+        return Number(div.querySelector('dd').firstChild.textContent.replace(/,/g, ''));
+      }
+    }
+    return NaN;
+  }, [list, label]);
+}
+
+/** The scenario the page keeps in its URL. */
+function scenarioOf(url) {
+  const hash = new URL(url).hash.slice(1);
+  return JSON.parse(new URLSearchParams(hash).get('s'));
+}
+
+/** The short following-sea case of the issue, entered through the form. */
+async function enterFollowingCase(page) {
+  await page.check('input[name="sea"][value="wave"]');
+  await page.selectOption('#wave-by', 'omega');
+  await page.fill('#wave-value', '0.6283');
+  await page.selectOption('#height-by', 'steepness');
+  await page.fill('#height-value', '0.025');
+  await page.check('input[name="heading"][value="0"]');
+  await page.fill('#speed-ms', '7.8');
+  await page.fill('#duration', '40');
+  await page.selectOption('#hydro', 'none');
+  await page.fill('#sweep-from', '0');
+  await page.fill('#sweep-to', '1');
+  await page.fill('#sweep-step', '0.25');
+}
+
+const FOLLOWING = {
+  hydrodynamics: 'none', speed_m_s: 7.8, duration_s: 40,
+  wave: { omega_rad_s: 0.6283, steepness: 0.025, height_m: null, heading_deg: 0 },
+};
+
+test('the page loads the DTMB 5415 case, runs it and draws every chart', { timeout: 90000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
   const text = await page.textContent('#hydro-table');
   const gm = Number(/GMt\s*([\d.]+)/.exec(text)[1]);
   assert.ok(gm > 1.92 && gm < 1.95, `GMt shown ${gm}`);
   const heel = await page.textContent('#heeling-table');
-  const lever = Number(/Heeling lever \(30° dynamic angle\)\s*([\d.]+)/.exec(heel)[1]);
+  const lever = Number(/Heeling lever \(sized for a 30° dynamic angle\)\s*([\d.]+)/.exec(heel)[1]);
   assert.ok(Math.abs(lever - 0.5) < 0.025, `lever shown ${lever}`);
-  assert.ok(await nonBlankPixels(page, 'gz-chart') > 5000, 'GZ chart is drawn');
-  await page.screenshot({ path: path.join(shots, 'hydrostatics.png'), fullPage: true });
-  assert.deepEqual(errors, []);
-  await page.close();
+  // The paper's loading is shown as the hull's own values.
+  assert.equal(await page.inputValue('#displacement'), '8635');
+  assert.equal(await page.inputValue('#kg'), '7.555');
+  assert.equal(await page.inputValue('#kxx'), '6.932');
+  assert.equal(await page.inputValue('#wave-value'), '0.6283');
+  assert.equal(await page.inputValue('#height-value'), '0.02');
+  assert.equal(await page.inputValue('#hydro'), 'strip');
+  // Same case through the wasm module in Node.
+  const expected = hw.simulate({ ...scenarioOf(page.url()) });
+  const shown = await boxNumber(page, 'sim-numbers', 'Dynamic angle');
+  assert.ok(Math.abs(shown - expected.dynamic_angle_deg) < 0.051, `dynamic angle ${shown} vs ${expected.dynamic_angle_deg}`);
+  await page.check('#show-motions');
+  for (const id of CHARTS) assert.ok(await nonBlankPixels(page, id) > 3000, `${id} is drawn`);
+  await page.screenshot({ path: path.join(shots, 'default-desktop.png'), fullPage: true });
+  await done();
+});
+
+test('following sea: simulate and sweep show the numbers the core computes', { timeout: 120000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  await enterFollowingCase(page);
+  await page.check('#show-motions');
+  await page.click('#run-simulate');
+  await waitStatus(page, 'Simulation done');
+  const s = scenarioOf(page.url());
+  assert.equal(s.speed_m_s, 7.8);
+  assert.deepEqual(s.wave, FOLLOWING.wave);
+  assert.equal(s.duration_s, 40);
+  assert.equal(s.hydrodynamics, 'none');
+  const expected = hw.simulate(s);
+  const shown = {
+    dyn: await boxNumber(page, 'sim-numbers', 'Dynamic angle'),
+    stat: await boxNumber(page, 'sim-numbers', 'Static angle'),
+    max: await boxNumber(page, 'sim-numbers', 'Largest roll'),
+    mean: await boxNumber(page, 'sim-numbers', 'Mean roll'),
+  };
+  assert.ok(Math.abs(shown.dyn - expected.dynamic_angle_deg) < 0.051, `dynamic ${shown.dyn} vs ${expected.dynamic_angle_deg}`);
+  assert.ok(Math.abs(shown.stat - expected.static_angle_deg) < 0.051, `static ${shown.stat}`);
+  assert.ok(Math.abs(shown.max - expected.max_roll_deg) < 0.051, `max ${shown.max}`);
+  assert.ok(Math.abs(shown.mean - expected.mean_roll_deg) < 0.051, `mean ${shown.mean}`);
+  assert.ok(expected.dynamic_angle_deg > 20 && expected.dynamic_angle_deg < 40);
+  assert.match(await page.textContent('#capsize-banner'), /No capsize/);
+
+  await page.click('#run-sweep');
+  const st = await waitStatus(page, 'Sweep done');
+  assert.match(st, /5 crest positions/);
+  const ref = hw.sweepPositions(s, [0, 0.25, 0.5, 0.75, 1], false);
+  const largest = Math.max(...ref.dynamic_angle_deg);
+  const shownLargest = await boxNumber(page, 'sweep-numbers', 'Largest dynamic angle');
+  assert.ok(Math.abs(shownLargest - largest) < 0.051, `sweep largest ${shownLargest} vs ${largest}`);
+  assert.ok(largest > 30 && largest < 40, `largest dynamic angle ${largest}`);
+  assert.match(await page.textContent('#runs'), /following 7\.8 m\/s H=λ\/40/);
+  for (const id of CHARTS) assert.ok(await nonBlankPixels(page, id) > 3000, `${id} is drawn`);
+  await page.screenshot({ path: path.join(shots, 'following-sea-desktop.png'), fullPage: true });
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: path.join(shots, 'following-sea-desktop-top.png') });
+  for (const id of ['fig-roll', 'fig-motions', 'fig-sweep', 'fig-gz', 'fig-profile', 'results']) {
+    await page.locator(`#${id}`).screenshot({ path: path.join(shots, `${id}.png`) });
+  }
+  // Downloads: CSV, JSON and a PNG of a chart.
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#dl-csv')]);
+  const csvText = fs.readFileSync(await csv.path(), 'utf8');
+  assert.match(csvText.split('\n')[0], /^t_s,.*roll_deg/);
+  const [json] = await Promise.all([page.waitForEvent('download'), page.click('#dl-json')]);
+  const doc = JSON.parse(fs.readFileSync(await json.path(), 'utf8'));
+  assert.ok(Math.abs(doc.simulation.result.dynamic_angle_deg - expected.dynamic_angle_deg) < 1e-9);
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('button.png[data-canvas="chart-sweep"]')]);
+  const bytes = fs.readFileSync(await png.path());
+  assert.equal(bytes.subarray(1, 4).toString(), 'PNG');
+  await done();
+});
+
+test('new user: following sea at 7.8 m/s, default sweep, shows angles above 30° quickly', { timeout: 120000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  await page.check('input[name="heading"][value="0"]');
+  await page.fill('#speed-ms', '7.8');
+  assert.equal(await page.inputValue('#speed-kn'), '15.162');
+  await page.click('#run-sweep');
+  const st = await waitStatus(page, 'Sweep done');
+  const m = /(\d+) crest positions in ([\d.]+) s on (\d+) worker/.exec(st);
+  assert.ok(m, st);
+  assert.equal(Number(m[1]), 21);
+  console.log(`# 21-position sweep in Chromium: ${m[2]} s on ${m[3]} workers (${st})`);
+  assert.ok(Number(m[2]) < 10, `sweep took ${m[2]} s`);
+  const largest = await boxNumber(page, 'sweep-numbers', 'Largest dynamic angle');
+  assert.ok(largest > 30, `largest dynamic angle ${largest}`);
+  assert.match(await page.textContent('#sweep-numbers'), /Positions above 30\.0°\s*([1-9]\d*) of 21/);
+  await page.locator('#fig-sweep').screenshot({ path: path.join(shots, 'new-user-sweep.png') });
+  await done();
+});
+
+test('a bad value shows its message next to the field', { timeout: 60000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  await page.fill('#height-value', '0.2');
+  await page.waitForFunction(() => /breaking limit/.test(document.getElementById('height-value-msg').textContent));
+  const msg = await page.textContent('#height-value-msg');
+  assert.match(msg, /scenario field `wave\.steepness` = 0\.2: .*breaking limit/);
+  assert.equal(await page.getAttribute('#height-value', 'aria-invalid'), 'true');
+  await page.click('#run-simulate');
+  await page.waitForFunction(() => document.getElementById('status').classList.contains('error'));
+  assert.match(await page.textContent('#height-value-msg'), /breaking limit/);
+  // Not a number: the page's own message.
+  await page.fill('#kg', 'abc');
+  await page.waitForFunction(() => /not a number/.test(document.getElementById('kg-msg').textContent));
+  await page.locator('#fs-sea').screenshot({ path: path.join(shots, 'bad-steepness.png') });
+  await page.fill('#kg', '');
+  await page.fill('#height-value', '0.02');
+  await page.waitForFunction(() => document.getElementById('height-value-msg').textContent === '');
+  // A hydrodynamics choice the core cannot build yet says why, next to the select.
+  await page.selectOption('#hydro', 'strip');
+  await page.click('#run-simulate');
+  await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
+    && (document.getElementById('hydro-msg').textContent !== '' || document.getElementById('status').textContent.startsWith('Simulation done')), null, { timeout: 60000 });
+  const hydroMsg = await page.textContent('#hydro-msg');
+  if (hydroMsg) assert.match(hydroMsg, /hydrodynamics/);
+  await page.locator('#fs-run').screenshot({ path: path.join(shots, 'hydrodynamics-choice.png') });
+  await done();
+});
+
+test('a copied link restores the case in a new page; a crafted link cannot inject markup', { timeout: 90000 }, async () => {
+  const a = await openPage();
+  await waitStatus(a.page, 'Simulation done');
+  await enterFollowingCase(a.page);
+  await a.page.selectOption('#wave-by', 'period');
+  await a.page.fill('#wave-value', '9.5');
+  await a.page.fill('#crest', '0.3');
+  await a.page.selectOption('#moment-by', 'lever');
+  await a.page.fill('#moment-value', '0.45');
+  await a.page.check('input[name="shape"][value="pulse"]');
+  await a.page.fill('#pulse', '1.5');
+  await a.page.waitForFunction(() => location.hash.includes('0.3'));
+  const url = a.page.url();
+  await a.done();
+
+  const b = await openPage({ url });
+  await waitStatus(b.page, 'Simulation done');
+  assert.equal(await b.page.inputValue('#wave-by'), 'period');
+  assert.equal(await b.page.inputValue('#wave-value'), '9.5');
+  assert.equal(await b.page.inputValue('#height-value'), '0.025');
+  assert.ok(await b.page.isChecked('input[name="heading"][value="0"]'));
+  assert.equal(await b.page.inputValue('#speed-ms'), '7.8');
+  assert.equal(await b.page.inputValue('#crest'), '0.3');
+  assert.equal(await b.page.inputValue('#moment-by'), 'lever');
+  assert.equal(await b.page.inputValue('#moment-value'), '0.45');
+  assert.ok(await b.page.isChecked('input[name="shape"][value="pulse"]'));
+  assert.equal(await b.page.inputValue('#pulse'), '1.5');
+  assert.equal(await b.page.inputValue('#duration'), '40');
+  // Reloading keeps it too (URL and localStorage).
+  await b.page.reload();
+  await waitStatus(b.page, 'Simulation done');
+  assert.equal(await b.page.inputValue('#crest'), '0.3');
+  await b.done();
+
+  const evil = { hull: '<img src=x onerror="window.__pwned=1">', foo: 1, wave: { omega_rad_s: '<b>x</b>', heading_deg: 0 }, heeling: { shape: '<script>' } };
+  const c = await openPage({ url: `${server.url}#s=${encodeURIComponent(JSON.stringify(evil))}&ui=%7B%22bad%22%3A1%7D` });
+  await waitStatus(c.page, 'Simulation done');
+  const notice = await c.page.textContent('#notice');
+  assert.match(notice, /unknown field `foo` ignored/);
+  assert.match(notice, /wave\.omega_rad_s: not a number/);
+  assert.equal(await c.page.evaluate(() => document.querySelectorAll('main img, #notice img, #notice b').length), 0);
+  assert.equal(await c.page.evaluate(() => window.__pwned), undefined);
+  assert.equal(await c.page.inputValue('#hull'), 'dtmb5415');
+  assert.ok(await c.page.isChecked('input[name="heading"][value="0"]'));
+  await c.page.screenshot({ path: path.join(shots, 'crafted-link.png') });
+  await c.done();
+});
+
+test('a moment in kN·m becomes the lever M/(Δ g), and survives a reload', { timeout: 60000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  await page.selectOption('#moment-by', 'moment');
+  const converted = Number(await page.inputValue('#moment-value'));
+  assert.ok(Math.abs(converted - 42532) < 30, `30° lever as a moment: ${converted} kN·m`);
+  await page.fill('#moment-value', '50000');
+  const lever = 50000 / (8635 * 9.81);
+  await page.waitForFunction((l) => {
+    const m = /Heeling lever \(given\)\s*([\d.]+)/.exec(document.getElementById('heeling-table').textContent);
+    return m && Math.abs(Number(m[1]) - l) < 0.0006;
+  }, lever);
+  assert.ok(Math.abs(scenarioOf(page.url()).heeling.lever_m - lever) < 1e-9);
+  await page.reload();
+  await waitStatus(page, 'Simulation done');
+  assert.equal(await page.inputValue('#moment-by'), 'moment');
+  assert.equal(await page.inputValue('#moment-value'), '50000');
+  assert.equal(await page.isHidden('#notice'), true);
+  await done();
+});
+
+test('Cancel stops a sweep and the page stays usable', { timeout: 90000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  await page.fill('#duration', '150');
+  await page.check('#sweep-full');
+  await page.click('#run-sweep');
+  await page.waitForFunction(() => document.querySelectorAll('#status.busy').length === 1);
+  await page.waitForTimeout(600);
+  const during = page.workers().length;
+  assert.ok(during >= 2, `workers during the sweep ${during}`);
+  await page.click('#cancel');
+  assert.match(await waitStatus(page, 'Sweep cancelled', 5000), /workers were stopped/);
+  assert.equal(await page.isHidden('#progress-box'), true);
+  assert.equal(await page.isEnabled('#run-sweep'), true);
+  await page.waitForTimeout(300);
+  assert.ok(page.workers().length < during, `workers after cancel ${page.workers().length} (during ${during})`);
+  // Usable again: a short run (keyboard: Enter in a field submits the form).
+  await page.fill('#duration', '20');
+  await page.focus('#crest');
+  await page.keyboard.press('Enter');
+  await waitStatus(page, 'Simulation done');
+  // And a new pool for the next sweep.
+  await page.uncheck('#sweep-full');
+  await page.fill('#sweep-step', '0.5');
+  await page.click('#run-sweep');
+  assert.match(await waitStatus(page, 'Sweep done'), /3 crest positions/);
+  await done();
+});
+
+test('hull files: a binary STL is converted and floated; an oversized file is refused', { timeout: 90000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  // A 100 × 20 × 10 m box as a binary STL (12 facets).
+  const v = (x, y, z) => [x, y, z];
+  const c = [v(0, -10, 0), v(100, -10, 0), v(100, 10, 0), v(0, 10, 0), v(0, -10, 10), v(100, -10, 10), v(100, 10, 10), v(0, 10, 10)];
+  const faces = [[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4], [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]];
+  const buf = Buffer.alloc(84 + 50 * faces.length);
+  buf.writeUInt32LE(faces.length, 80);
+  faces.forEach((f, i) => {
+    const o = 84 + 50 * i;
+    f.forEach((k, j) => c[k].forEach((x, d) => buf.writeFloatLE(x, o + 12 + 12 * j + 4 * d)));
+  });
+  await page.setInputFiles('#hull-file', { name: 'box.stl', mimeType: 'application/octet-stream', buffer: buf });
+  await page.waitForFunction(() => /box\.stl/.test(document.getElementById('hull-name').textContent), null, { timeout: 30000 });
+  assert.match(await page.textContent('#notice'), /binary STL of 12 facets, converted/);
+  const table = await page.textContent('#hydro-table');
+  const draft = Number(/Draft at midships\s*([\d.]+)/.exec(table)[1]);
+  const kb = Number(/KB\s*([\d.]+)/.exec(table)[1]);
+  assert.ok(Math.abs(draft - 4) < 1e-3, `draft ${draft}`);
+  assert.ok(Math.abs(kb - 2) < 1e-3, `KB ${kb}`);
+  assert.equal(await page.inputValue('#hull'), '__file__');
+  assert.match(page.url(), /box\.stl/);
+  await page.locator('#fs-ship').screenshot({ path: path.join(shots, 'hull-file.png') });
+  // Too large.
+  await page.setInputFiles('#hull-file', { name: 'huge.stl', mimeType: 'application/octet-stream', buffer: Buffer.alloc(21 * 1024 * 1024, 32) });
+  await page.waitForFunction(() => /up to 20 MB/.test(document.getElementById('hull-msg').textContent));
+  await done();
+});
+
+test('phone-sized screen: one column, no sideways scrolling, readable charts', { timeout: 90000 }, async () => {
+  const { page, done } = await openPage({ viewport: { width: 390, height: 844 }, scale: 2 });
+  await waitStatus(page, 'Simulation done');
+  await page.check('input[name="heading"][value="0"]');
+  await page.fill('#speed-ms', '7.8');
+  await page.fill('#sweep-step', '0.1');
+  await page.click('#run-sweep');
+  await waitStatus(page, 'Sweep done');
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 390, `page is ${width} px wide`);
+  const cols = await page.evaluate(() => getComputedStyle(document.querySelector('.layout')).gridTemplateColumns.split(' ').length);
+  assert.equal(cols, 1);
+  for (const id of ['chart-roll', 'chart-sweep', 'chart-gz', 'chart-profile']) assert.ok(await nonBlankPixels(page, id) > 3000, `${id} is drawn`);
+  await page.screenshot({ path: path.join(shots, 'phone.png'), fullPage: true });
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: path.join(shots, 'phone-top.png') });
+  await page.locator('#results').scrollIntoViewIfNeeded();
+  await page.evaluate(() => document.getElementById('results').scrollIntoView({ block: 'start' }));
+  await page.screenshot({ path: path.join(shots, 'phone-results.png') });
+  await page.evaluate(() => document.getElementById('fig-roll').scrollIntoView({ block: 'start' }));
+  await page.screenshot({ path: path.join(shots, 'phone-roll.png') });
+  await page.evaluate(() => document.getElementById('fig-gz').scrollIntoView({ block: 'start' }));
+  await page.screenshot({ path: path.join(shots, 'phone-gz-profile.png') });
+  await page.locator('#fig-sweep').screenshot({ path: path.join(shots, 'phone-sweep.png') });
+  // Keyboard: the form's controls are reachable and show focus.
+  await page.focus('#hull');
+  await page.keyboard.press('Tab');
+  const focused = await page.evaluate(() => document.activeElement.id);
+  assert.equal(focused, 'choose-file');
+  await done();
 });

@@ -1,0 +1,107 @@
+// Drawing the charts: the Rust functions of src/plot (plotters-canvas) draw into the
+// canvases at their device-pixel size with a scale for text and lines, so that the charts
+// are sharp on 2× screens and readable on phones. The last data of each chart is kept to
+// redraw it when the layout changes size.
+import * as hw from './pkg/heelwave.js';
+
+const last = new Map();
+
+/** Size a canvas to its CSS box in device pixels; returns the scale to draw with. */
+function fit(canvas) {
+  const r = canvas.getBoundingClientRect();
+  if (r.width < 10 || r.height < 10) return null;
+  const dpr = Math.min(window.devicePixelRatio || 1, 3);
+  const w = Math.round(r.width * dpr);
+  const h = Math.round(r.height * dpr);
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== h) canvas.height = h;
+  // Text at 13 px reads well from ~700 px wide charts; a little smaller on a phone.
+  const k = Math.min(1.1, Math.max(0.8, r.width / 720));
+  return dpr * k;
+}
+
+/** A chart with nothing to show yet: a frame and a line of text saying what to do. */
+function placeholder(canvas, text, scale) {
+  const ctx = canvas.getContext('2d');
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.strokeStyle = '#c8d0d8';
+  ctx.lineWidth = Math.max(1, scale);
+  ctx.setLineDash([6 * scale, 4 * scale]);
+  const m = 12 * scale;
+  ctx.strokeRect(m, m, canvas.width - 2 * m, canvas.height - 2 * m);
+  ctx.setLineDash([]);
+  ctx.fillStyle = '#56646f';
+  ctx.font = `${15 * scale}px sans-serif`;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text, canvas.width / 2, canvas.height / 2, canvas.width - 4 * m);
+}
+
+const drawers = {
+  'chart-roll': (id, d, s) => hw.drawRoll(id, d.sim, s),
+  'chart-motions': (id, d, s) => hw.drawMotions(id, d.sim, s),
+  'chart-sweep': (id, d, s) => hw.drawSweep(id, d.runs, s),
+  'chart-gz': (id, d, s) => hw.drawGzStyled(id, d.gz, d.heeling, s),
+  'chart-profile': (id, d, s) => hw.drawWaveProfile(id, d.sim, d.hydro, d.outline, s),
+};
+
+/** Draw chart `id` from `data` (null: the placeholder `empty`). Errors go to the console. */
+export function draw(id, data, empty) {
+  last.set(id, { data, empty });
+  const canvas = document.getElementById(id);
+  if (!canvas) return;
+  const scale = fit(canvas);
+  if (scale === null) return; // hidden: drawn when shown
+  if (!data) { placeholder(canvas, empty, scale); return; }
+  try {
+    drawers[id](id, data, scale);
+  } catch (e) {
+    placeholder(canvas, `This chart could not be drawn: ${e && e.message ? e.message : e}`, scale);
+  }
+}
+
+export function redrawAll() {
+  for (const [id, { data, empty }] of last) draw(id, data, empty);
+}
+
+export function redraw(id) {
+  const v = last.get(id);
+  if (v) draw(id, v.data, v.empty);
+}
+
+/** Redraw when the charts change size (debounced). */
+export function watchResize(container) {
+  let timer = 0;
+  let widths = new Map();
+  const ro = new ResizeObserver((entries) => {
+    let changed = false;
+    for (const e of entries) {
+      const w = Math.round(e.contentRect.width);
+      if (widths.get(e.target) !== w) { widths.set(e.target, w); changed = true; }
+    }
+    if (!changed) return;
+    clearTimeout(timer);
+    timer = setTimeout(redrawAll, 120);
+  });
+  for (const c of container.querySelectorAll('canvas')) ro.observe(c);
+}
+
+/** Save a canvas as a PNG file. */
+export function downloadPng(id, name) {
+  const canvas = document.getElementById(id);
+  canvas.toBlob((blob) => {
+    if (blob) saveBlob(blob, `heelwave-${name}.png`);
+  }, 'image/png');
+}
+
+export function saveBlob(blob, filename) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = filename;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}

@@ -1,0 +1,133 @@
+// The page's workers. The WebAssembly module is compiled once here and the compiled
+// WebAssembly.Module is posted to every worker (www/worker.js), which instantiates it: no
+// worker fetches or compiles anything. No SharedArrayBuffer, no special headers.
+
+/** Compile the core once: streaming when the server sends application/wasm, else from bytes. */
+export async function compileCore() {
+  const url = new URL('./pkg/heelwave_bg.wasm', import.meta.url);
+  if (WebAssembly.compileStreaming) {
+    try {
+      return await WebAssembly.compileStreaming(fetch(url));
+    } catch (e) {
+      // Wrong MIME type from a plain server: fall back to compiling the bytes.
+    }
+  }
+  const r = await fetch(url);
+  if (!r.ok) throw new Error(`could not load ${url.pathname}: HTTP ${r.status}`);
+  return WebAssembly.compile(await r.arrayBuffer());
+}
+
+export class Cancelled extends Error {
+  constructor() { super('cancelled'); this.name = 'Cancelled'; }
+}
+
+/** One worker running the core; call(kind, payload, onProgress) → Promise of the result. */
+export class Engine {
+  constructor(module) {
+    this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module', name: 'heelwave core' });
+    this.jobs = new Map();
+    this.next = 1;
+    this.dead = false;
+    this.worker.onmessage = (ev) => this.#receive(ev.data);
+    this.worker.onerror = (ev) => {
+      ev.preventDefault();
+      this.#failAll(new Error(`the worker failed: ${ev.message || 'could not start'}`));
+    };
+    this.worker.onmessageerror = () => this.#failAll(new Error('the worker sent an unreadable message'));
+    this.worker.postMessage({ type: 'init', module });
+  }
+
+  get busy() { return this.jobs.size > 0; }
+
+  call(kind, payload = {}, onProgress = null) {
+    if (this.dead) return Promise.reject(new Cancelled());
+    const id = this.next++;
+    return new Promise((resolve, reject) => {
+      this.jobs.set(id, { resolve, reject, onProgress });
+      this.worker.postMessage({ type: 'job', id, kind, ...payload });
+    });
+  }
+
+  terminate() {
+    if (this.dead) return;
+    this.dead = true;
+    this.worker.terminate();
+    this.#failAll(new Cancelled());
+  }
+
+  #receive(m) {
+    if (m.type === 'init-error') { this.#failAll(new Error(`the core could not start in a worker: ${m.message}`)); return; }
+    const job = this.jobs.get(m.id);
+    if (!job) return;
+    if (m.type === 'progress') { job.onProgress?.(m.done, m.total); return; }
+    this.jobs.delete(m.id);
+    if (m.type === 'result') job.resolve(m.result);
+    else job.reject(new Error(m.message));
+  }
+
+  #failAll(err) {
+    const jobs = [...this.jobs.values()];
+    this.jobs.clear();
+    for (const j of jobs) j.reject(err);
+  }
+}
+
+/** Split positions over n workers, interleaved (each worker gets every n-th position). */
+export function share(positions, n) {
+  const parts = Array.from({ length: n }, () => ({ idx: [], pos: [] }));
+  positions.forEach((p, i) => { parts[i % n].idx.push(i); parts[i % n].pos.push(p); });
+  return parts.filter((p) => p.pos.length > 0);
+}
+
+/** Merge the per-worker sweepPositions results back in the order of the positions. */
+export function merge(positions, parts, results) {
+  const n = positions.length;
+  const out = {
+    crest_position: positions.slice(), dynamic_angle_deg: new Array(n).fill(null),
+    max_roll_deg: new Array(n).fill(null), capsized: new Array(n).fill(false),
+    t_moment_s: new Array(n).fill(null),
+    energy_balance_dynamic_angle_deg: results[0]?.energy_balance_dynamic_angle_deg ?? null,
+    lever_m: results[0]?.lever_m ?? null,
+    stats: { rhs_evaluations: 0, accepted_steps: 0, rejected_steps: 0 },
+  };
+  parts.forEach((part, k) => {
+    const r = results[k];
+    part.idx.forEach((i, j) => {
+      out.dynamic_angle_deg[i] = r.dynamic_angle_deg[j];
+      out.max_roll_deg[i] = r.max_roll_deg[j];
+      out.capsized[i] = r.capsized[j];
+      out.t_moment_s[i] = r.t_moment_s[j];
+    });
+    if (r.stats) for (const key of Object.keys(out.stats)) out.stats[key] += r.stats[key] || 0;
+  });
+  return out;
+}
+
+/** A pool of up to 8 workers for sweeps; terminated on cancel and rebuilt next time. */
+export class Pool {
+  constructor(module) { this.module = module; this.engines = []; }
+
+  size(wanted) {
+    while (this.engines.length < wanted) this.engines.push(new Engine(this.module));
+    return this.engines.slice(0, wanted);
+  }
+
+  terminate() {
+    for (const e of this.engines) e.terminate();
+    this.engines = [];
+  }
+
+  /** Sweep the positions over min(hardwareConcurrency, 8, positions) workers. */
+  async sweep(scenario, positions, full, onProgress) {
+    const cores = Math.max(1, navigator.hardwareConcurrency || 2);
+    const n = Math.max(1, Math.min(cores, 8, positions.length));
+    const parts = share(positions, n);
+    const engines = this.size(parts.length);
+    const done = new Array(parts.length).fill(0);
+    const results = await Promise.all(parts.map((part, k) => engines[k].call(
+      'sweepPositions', { scenario, positions: part.pos, full },
+      (d) => { done[k] = d; onProgress?.(done.reduce((a, b) => a + b, 0), positions.length); },
+    )));
+    return { result: merge(positions, parts, results), workers: parts.length };
+  }
+}

@@ -1,0 +1,49 @@
+// A module worker running the heelwave core. The page posts the compiled WebAssembly.Module
+// first ({type: 'init', module}), then jobs ({type: 'job', id, kind, ...}); the worker posts
+// progress and one result or error per job. Nothing here touches the network.
+import init, * as hw from './pkg/heelwave.js';
+
+let ready = null;
+
+function message(e) {
+  return e && e.message ? e.message : String(e);
+}
+
+/** What the form needs after every change: hydrostatics, the hull, the GZ curve, the lever. */
+function statics(scenario) {
+  const hydro = hw.hydrostatics(scenario);
+  const outline = hw.hullOutline(scenario);
+  const out = { hydro, outline, heeling: null, gz: null, heelingError: null, gzError: null };
+  try { out.heeling = hw.heeling(scenario); } catch (e) { out.heelingError = message(e); }
+  try { out.gz = hw.gz(scenario, { heel_max_deg: 90, heel_step_deg: 1 }); } catch (e) { out.gzError = message(e); }
+  return out;
+}
+
+const jobs = {
+  statics: (m) => statics(m.scenario),
+  simulate: (m) => hw.simulate(m.scenario),
+  // Checks that the scenario's hydrodynamics can be built (the start-up, no response runs).
+  probe: (m) => { hw.sweepPositions(m.scenario, [], false); return true; },
+  sweepPositions: (m) => hw.sweepPositions(m.scenario, m.positions, m.full,
+    (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
+};
+
+self.onmessage = async (ev) => {
+  const m = ev.data;
+  if (m.type === 'init') {
+    ready = init({ module_or_path: m.module }).catch((e) => {
+      self.postMessage({ type: 'init-error', message: message(e) });
+      throw e;
+    });
+    return;
+  }
+  if (m.type !== 'job') return;
+  try {
+    await ready;
+    const run = jobs[m.kind];
+    if (!run) throw new Error(`unknown job ${m.kind}`);
+    self.postMessage({ type: 'result', id: m.id, result: run(m) });
+  } catch (e) {
+    self.postMessage({ type: 'error', id: m.id, message: message(e) });
+  }
+};
