@@ -943,3 +943,104 @@ pub fn rao(
     }
     Ok(out)
 }
+
+/// Output of `spectrum`: the amplitude spectrum of the roll after the moment's onset.
+#[derive(Clone, Debug, Serialize)]
+pub struct SpectrumOut {
+    /// The spectrum (roll amplitude in deg per bin).
+    #[serde(flatten)]
+    pub spectrum: crate::analysis::spectrum::Spectrum,
+    /// The largest peaks (ω rad/s, amplitude deg), interpolated.
+    pub peaks: Vec<(f64, f64)>,
+    /// Natural roll frequency 2π/T_n (rad/s).
+    pub natural_roll_frequency_rad_s: f64,
+    /// Encounter frequency (rad/s; 0 in still water).
+    pub encounter_frequency_rad_s: f64,
+}
+
+/// `heelwave spectrum`: simulate the scenario and analyse the transient roll after the onset
+/// (the paper's Fig. 11).
+pub fn spectrum(scenario: &Scenario, read: HullReader) -> Result<SpectrumOut> {
+    let sim = simulate(scenario, read)?;
+    let s = &sim.series;
+    let i0 = s.t_s.iter().position(|&t| t >= sim.t_moment_s).unwrap_or(0);
+    let spec = crate::analysis::spectrum::amplitude_spectrum(
+        &s.t_s[i0..],
+        &s.roll_deg[i0..],
+        crate::analysis::spectrum::Window::Hann,
+    )?;
+    let peaks = crate::analysis::spectrum::peaks(&spec, 4);
+    Ok(SpectrumOut {
+        spectrum: spec,
+        peaks,
+        natural_roll_frequency_rad_s: 2.0 * std::f64::consts::PI / sim.natural_roll_period_s,
+        encounter_frequency_rad_s: sim.encounter_frequency_rad_s,
+    })
+}
+
+/// Output of `mathieu`: the Ince–Strutt chart and the ship's point on it.
+#[derive(Clone, Debug, Serialize)]
+pub struct MathieuOut {
+    /// Stability chart on a δ–ε grid.
+    pub chart: crate::analysis::mathieu::Chart,
+    /// The ship's operating point and verdict.
+    pub operating_point: crate::analysis::mathieu::OperatingPoint,
+    /// Mean GM in the wave (m).
+    pub gm_mean_m: f64,
+    /// Amplitude of the GM variation (m), half its range.
+    pub gm_amplitude_m: f64,
+    /// Encounter frequency (rad/s).
+    pub encounter_frequency_rad_s: f64,
+}
+
+/// `heelwave mathieu`: the operating point of the upright ship in the scenario's wave (mean
+/// GM and its amplitude from the quasi-static GM in the wave, the encounter frequency, the
+/// linear roll damping) on the Ince–Strutt chart (the paper's Fig. 18).
+pub fn mathieu(scenario: &Scenario, read: HullReader) -> Result<MathieuOut> {
+    let Some(w) = &scenario.wave else {
+        return Err(Error::field(
+            "wave",
+            "null",
+            "the Mathieu chart needs a wave",
+        ));
+    };
+    let gm = gm_wave(
+        scenario,
+        &GmWaveRequest {
+            from: 0.0,
+            to: 1.0,
+            step: 0.05,
+            full: true,
+        },
+        read,
+    )?;
+    let (ship, _) = resolve(scenario, read)?;
+    let wave = crate::waves::RegularWave::new(
+        w.height(ship.g),
+        w.omega_rad_s,
+        w.heading_deg.to_radians(),
+        ship.g,
+    );
+    let we = wave.encounter_frequency(scenario.speed_m_s);
+    let (alpha, _) = scenario.damping_of(&ship.hull);
+    let (gm_m, gm_a) = (
+        0.5 * (gm.gm_max_m + gm.gm_min_m),
+        0.5 * (gm.gm_max_m - gm.gm_min_m),
+    );
+    let point = crate::analysis::mathieu::operating_point(gm_m, gm_a, we, ship.kxx, ship.g, alpha)?;
+    let chart =
+        crate::analysis::mathieu::stability_chart((0.0, 2.5, 101), (0.0, 1.0, 41), point.damping)?;
+    Ok(MathieuOut {
+        chart,
+        operating_point: point,
+        gm_mean_m: gm_m,
+        gm_amplitude_m: gm_a,
+        encounter_frequency_rad_s: we,
+    })
+}
+
+/// `heelwave decay-fit`: fit α and β to a roll-decay record (CSV of t s, roll deg).
+pub fn decay_fit(csv: &str) -> Result<crate::analysis::roll_decay::DecayFit> {
+    let (t, roll) = crate::analysis::roll_decay::parse_decay_csv(csv)?;
+    crate::analysis::roll_decay::fit_decay(&t, &roll)
+}

@@ -80,6 +80,15 @@ mod cli {
             #[arg(long)]
             time_domain: bool,
         },
+        /// Amplitude spectrum of the transient roll after the onset.
+        Spectrum(Common),
+        /// Ince–Strutt chart with the ship's operating point in the scenario's wave.
+        Mathieu(Common),
+        /// Fit linear and quadratic roll damping to a decay record (CSV: t s, roll deg).
+        DecayFit {
+            /// CSV file, `-` for standard input.
+            record: String,
+        },
         /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
         MakeHulls {
             /// Folder with dtmb5415_sections_L142.0.csv.
@@ -105,6 +114,11 @@ mod cli {
     }
 
     fn read_scenario(arg: &Option<String>) -> Result<Scenario> {
+        Scenario::from_json(&read_scenario_text(arg)?)
+    }
+
+    /// The text of a file argument (`-` for stdin; omitted: `{}`).
+    fn read_scenario_text(arg: &Option<String>) -> Result<String> {
         let text = match arg.as_deref() {
             None => "{}".to_string(),
             Some("-") => {
@@ -117,7 +131,7 @@ mod cli {
             Some(p) => String::from_utf8(read_file(p)?)
                 .map_err(|_| Error::Io(format!("{p} is not UTF-8 text")))?,
         };
-        Scenario::from_json(&text)
+        Ok(text)
     }
 
     /// Print a serde value as JSON, or as CSV: array fields become columns (padded), scalars
@@ -289,6 +303,18 @@ mod cli {
                     )?,
                     common.csv,
                 )
+            }
+            Command::Spectrum(c) => print(
+                &api::spectrum(&read_scenario(&c.scenario)?, Some(reader))?,
+                c.csv,
+            ),
+            Command::Mathieu(c) => print(
+                &api::mathieu(&read_scenario(&c.scenario)?, Some(reader))?,
+                false,
+            ),
+            Command::DecayFit { record } => {
+                let text = read_scenario_text(&Some(record))?;
+                print(&api::decay_fit(&text)?, false)
             }
             Command::MakeHulls { data, out } => {
                 let csv = read_file(&format!("{data}/dtmb5415_sections_L142.0.csv"))?;
