@@ -188,3 +188,75 @@ fn shipped_hulls_are_reproducible_from_shared_data() {
         );
     }
 }
+
+#[test]
+fn time_domain_and_analysis_commands_print_the_interface_fields() {
+    let json = |args: &[&str], stdin: &str| -> serde_json::Value {
+        let (code, out, err) = run(args, stdin);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let v = json(&["simulate", "-"], r#"{"duration_s":20}"#);
+    for k in [
+        "dynamic_angle_deg",
+        "max_roll_deg",
+        "static_angle_deg",
+        "t_moment_s",
+    ] {
+        assert!(v[k].is_number(), "simulate lacks {k}");
+    }
+    assert!(v["capsized"].is_boolean());
+    for k in ["rhs_evaluations", "accepted_steps", "rejected_steps"] {
+        assert!(v["stats"][k].as_u64().unwrap() > 0, "stats.{k}");
+    }
+    let n = v["series"]["t_s"].as_array().unwrap().len();
+    for k in ["surge_m", "heave_m", "roll_deg", "pitch_deg"] {
+        assert_eq!(v["series"][k].as_array().unwrap().len(), n, "series.{k}");
+    }
+    let wave = r#"{"hydrodynamics":"none","wave":{"omega_rad_s":0.6283,"steepness":0.02},"duration_s":15}"#;
+    let v = json(&["sweep", "-", "--crest", "0:1:0.5", "--first-swing"], wave);
+    for k in [
+        "crest_position",
+        "dynamic_angle_deg",
+        "max_roll_deg",
+        "capsized",
+    ] {
+        assert_eq!(v[k].as_array().unwrap().len(), 3, "sweep.{k}");
+    }
+    let v = json(&["gm-wave", "-", "--crest", "0:1:0.25"], wave);
+    for k in ["crest_position", "gm_m", "sinkage_m", "trim_deg"] {
+        assert_eq!(v[k].as_array().unwrap().len(), 5, "gm-wave.{k}");
+    }
+    assert!(v["gm_min_m"].as_f64().unwrap() < v["gm_max_m"].as_f64().unwrap());
+    let v = json(&["coefficients", "-", "--omega", "0.4:0.8:0.2"], "{}");
+    for k in [
+        "omega_rad_s",
+        "omega_e_rad_s",
+        "a11",
+        "a33",
+        "a35",
+        "a53",
+        "a55",
+        "b11",
+        "b33",
+        "b35",
+        "b53",
+        "b55",
+        "f1_amplitude",
+        "f3_phase_deg",
+        "f5_amplitude",
+    ] {
+        assert_eq!(v[k].as_array().unwrap().len(), 3, "coefficients.{k}");
+    }
+    assert!(v["method"].as_str().unwrap().contains("strip theory"));
+    let v = json(&["rao", "-", "--omega", "0.4:0.8:0.2"], "{}");
+    for k in ["omega_rad_s", "heave_per_a", "pitch_per_ka"] {
+        assert_eq!(v[k].as_array().unwrap().len(), 3, "rao.{k}");
+    }
+    let (code, _, err) = run(&["decay-fit", "-"], "t,roll\n0,1\n1,2\n");
+    assert_ne!(code, 0);
+    assert!(err.contains("decay_csv"), "{err}");
+    let (code, _, err) = run(&["sweep", "-", "--crest", "0:2:0.1"], "{}");
+    assert_ne!(code, 0);
+    assert!(err.contains("crest.to"), "{err}");
+}
