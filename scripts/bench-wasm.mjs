@@ -1,0 +1,33 @@
+// Time the WebAssembly build in Node on the same cases as the criterion benches
+// (benches/core.rs): one 150 s simulate (following sea, 7.8 m/s, ω 0.6283, H = λ/40) and one
+// 21-position first-swing sweep, single thread. Prints medians over repeated runs.
+// Run after scripts/build-wasm.sh:  node scripts/bench-wasm.mjs [repeats]
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const pkg = path.join(root, 'www/pkg');
+const hw = await import(pathToFileURL(path.join(pkg, 'heelwave.js')).href);
+await hw.default({ module_or_path: fs.readFileSync(path.join(pkg, 'heelwave_bg.wasm')) });
+
+const repeats = Number(process.argv[2] || 5);
+const following = {
+  hydrodynamics: 'none', speed_m_s: 7.8,
+  wave: { omega_rad_s: 0.6283, steepness: 0.025, heading_deg: 0 },
+  heeling: { crest_position: 0.7 }, duration_s: 150,
+};
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+function time(name, f) {
+  f();
+  const ts = [];
+  for (let i = 0; i < repeats; i++) {
+    const t0 = performance.now();
+    f();
+    ts.push(performance.now() - t0);
+  }
+  console.log(`${name}: median ${median(ts).toFixed(1)} ms over ${repeats} runs`);
+}
+time('simulate_150s_following_7.8', () => hw.simulate(following));
+time('sweep_21_first_swing', () => hw.sweep(following, { from: 0, to: 1, step: 0.05, full: false }));
+time('heeling (stability, 1° GZ grid)', () => hw.heeling({}));
