@@ -180,6 +180,8 @@ pub struct Workspace {
     half_exp: Vec<f64>,
     /// Per edge: pressure head at the midpoint (valid where both ends are wet).
     edge_head: Vec<f64>,
+    /// Per vertex: whether `depth` is exact (false: a dry upper bound, see [`wave_loads`]).
+    exact: Vec<bool>,
 }
 
 /// Place every vertex in the Earth frame and compute its depth below the surface, then call
@@ -366,16 +368,26 @@ pub fn wave_loads(
     ws.half_cos.resize(nv, 0.0);
     ws.half_sin.resize(nv, 0.0);
     ws.half_exp.resize(nv, 0.0);
+    // Vertices above the highest crest (Z < −a) are dry whatever the phase: no
+    // transcendental work for them; their exact depth is only needed where they belong to a
+    // triangle cut by the surface, and is computed there on demand.
+    ws.exact.resize(nv, false);
     for (i, v) in mesh.vertices.iter().enumerate() {
         let e = g + r * v;
+        ws.earth[i] = e;
+        if e.z < -amp {
+            ws.depth[i] = e.z + amp; // an upper bound, negative: dry
+            ws.exact[i] = false;
+            continue;
+        }
         let half = 0.5 * (kx * e.x + ky * e.y - wt);
         let (sh, ch) = half.sin_cos();
         let zeta = amp * (ch * ch - sh * sh);
-        ws.earth[i] = e;
         ws.depth[i] = e.z + zeta;
         ws.half_cos[i] = ch;
         ws.half_sin[i] = sh;
         ws.half_exp[i] = (-0.5 * k * e.z).exp();
+        ws.exact[i] = true;
     }
     ws.edge_head.resize(mesh.edges.len(), 0.0);
     for (j, &[a, b]) in mesh.edges.iter().enumerate() {
@@ -413,6 +425,17 @@ pub fn wave_loads(
             continue;
         }
         let tri = [ws.earth[a], ws.earth[b], ws.earth[c]];
+        let mut h = h;
+        if wet < 3 {
+            for (slot, &vi) in [a, b, c].iter().enumerate() {
+                if !ws.exact[vi] {
+                    let e = ws.earth[vi];
+                    ws.depth[vi] = e.z + amp * (kx * e.x + ky * e.y - wt).cos();
+                    ws.exact[vi] = true;
+                }
+                h[slot] = ws.depth[vi];
+            }
+        }
         if wet == 3 {
             let p = [
                 ws.edge_head[e3[0] as usize],
