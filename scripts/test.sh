@@ -2,8 +2,9 @@
 # Run every test of heelwave, installing what is missing first: formatting and clippy, the
 # native tests (cargo test), the same core compiled to WebAssembly under Node
 # (wasm-pack test --node), the canvas drawing in headless Chromium
-# (wasm-pack test --headless --chrome), and the end-to-end page test (playwright-core with
-# Debian's Chromium against the page served on loopback).
+# (wasm-pack test --headless --chrome), the end-to-end page test (playwright-core with
+# Debian's Chromium against the page served on loopback), and a bounded fuzz run of the
+# parsers (scripts/fuzz.sh).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$HW_ROOT"
@@ -26,4 +27,6 @@ if [ -f tests/e2e/page.test.mjs ]; then
   log "end-to-end page test (playwright-core, Debian Chromium)"
   node --test tests/e2e/
 fi
+log "bounded fuzzing of the parsers (cargo-fuzz, 10 s per target)"
+"$HW_ROOT/scripts/fuzz.sh" 10
 log "all tests passed"
