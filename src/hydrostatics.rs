@@ -754,13 +754,6 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
     let lever = match spec {
         LeverSpec::Lever(l) => l,
         LeverSpec::TargetDynamicAngle(phi) => {
-            if phi > st.spline.max_heel() {
-                return Err(Error::field(
-                    "heeling.target_dynamic_angle_deg",
-                    phi.to_degrees(),
-                    "beyond the computed GZ range",
-                ));
-            }
             if let Some(v) = st.vanishing {
                 if phi >= v {
                     return Err(Error::field(
@@ -769,6 +762,13 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
                         format!("must be below the vanishing angle {:.1}°", v.to_degrees()),
                     ));
                 }
+            }
+            if phi > st.spline.max_heel() {
+                return Err(Error::field(
+                    "heeling.target_dynamic_angle_deg",
+                    phi.to_degrees(),
+                    "beyond the computed GZ range",
+                ));
             }
             let l = st.spline.e_at(phi) / phi;
             // The first crossing must be the target itself, not an earlier one.

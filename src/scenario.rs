@@ -390,7 +390,16 @@ impl Scenario {
         }
         match read {
             Some(read) => {
-                let bytes = read(&self.hull)?;
+                let looks_like_a_name = !self.hull.contains(['/', '\\', '.']);
+                let bytes = match read(&self.hull) {
+                    Err(Error::Io(_)) if looks_like_a_name => {
+                        return Err(Error::UnknownHull(
+                            self.hull.clone(),
+                            builtin_names().join(", "),
+                        ))
+                    }
+                    other => other?,
+                };
                 load_hull(&self.hull, &bytes, self.mesh)
             }
             None => load_hull("hull file", self.hull.as_bytes(), self.mesh),

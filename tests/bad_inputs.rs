@@ -1,0 +1,438 @@
+//! Every bad input we could think of, through the command line: each must exit non-zero with
+//! one line on stderr that names what is wrong, print nothing on stdout, never panic, and
+//! finish in bounded time. The table of cases and messages is written to
+//! `bad_inputs.md` in cargo's test temp folder (the issue note quotes it). The WebAssembly door throws the same
+//! messages (same `api` functions; `tests/wasm_api.rs`). Native only.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn tmp(name: &str, bytes: &[u8]) -> String {
+    let dir = std::env::temp_dir().join(format!("heelwave-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, bytes).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+/// Run with a deadline (a hang is a failure, not a stuck test).
+fn run(args: &[String], stdin: &str) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_heelwave"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    let start = Instant::now();
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if start.elapsed() > Duration::from_secs(120) {
+            child.kill().unwrap();
+            panic!("{args:?} did not finish within 120 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn every_bad_input_gets_a_clear_one_line_answer() {
+    let cube = |scale: f64| {
+        let mut s = String::from("solid c\n");
+        let v =
+            |x: f64, y: f64, z: f64| format!("vertex {} {} {}\n", x * scale, y * scale, z * scale);
+        let quads = [
+            [(0., 0., 0.), (0., 1., 0.), (1., 1., 0.), (1., 0., 0.)],
+            [(0., 0., 1.), (1., 0., 1.), (1., 1., 1.), (0., 1., 1.)],
+            [(0., 0., 0.), (1., 0., 0.), (1., 0., 1.), (0., 0., 1.)],
+            [(0., 1., 0.), (0., 1., 1.), (1., 1., 1.), (1., 1., 0.)],
+            [(0., 0., 0.), (0., 0., 1.), (0., 1., 1.), (0., 1., 0.)],
+            [(1., 0., 0.), (1., 1., 0.), (1., 1., 1.), (1., 0., 1.)],
+        ];
+        for q in quads {
+            for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+                s += "facet normal 0 0 0\nouter loop\n";
+                for p in t {
+                    s += &v(p.0, p.1, p.2);
+                }
+                s += "endloop\nendfacet\n";
+            }
+        }
+        s + "endsolid c\n"
+    };
+    let mm = tmp("mm.stl", cube(20_000.0).as_bytes());
+    let open = tmp(
+        "open.stl",
+        (cube(20.0)
+            .lines()
+            .take(1 + 7 * 11)
+            .collect::<Vec<_>>()
+            .join("\n")
+            + "\nendsolid c\n")
+            .as_bytes(),
+    );
+    let empty = tmp("empty.stl", b"");
+    let mut trunc = vec![0u8; 80];
+    trunc.extend_from_slice(&12u32.to_le_bytes());
+    trunc.extend(vec![0u8; 50 * 11]);
+    let trunc = tmp("truncated.stl", &trunc);
+    let garbage = tmp(
+        "garbage.stl",
+        b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n",
+    );
+    let gdf_bad = tmp("bad.gdf", b"header\n1.0 9.81\n0 0\nmany\n");
+    let gdf_short = tmp(
+        "short.gdf",
+        b"header\n1.0 9.81\n0 0\n2\n0 0 0 1 0 0 1 1 0\n",
+    );
+    let json_bad = tmp("bad.hull.json", br#"{"format":"heelwave-hull/1","name":"x","lpp_m":10,"sections":[{"x_m":0,"points":[[0,0],[1,1]]}]}"#);
+    let csv_bad = tmp("decay.csv", b"t,roll\n0,1\n1,two\n");
+    let wamit_dir = std::env::temp_dir().join(format!("heelwave-bad-{}", std::process::id()));
+    let wamit = wamit_dir.join("results").to_string_lossy().into_owned();
+    std::fs::write(format!("{wamit}.1"), "1.0 3 3 not-a-number\n").unwrap();
+    let hull = |p: &str, extra: &str| {
+        format!(r#"{{"hull":{}{extra}}}"#, serde_json::to_string(p).unwrap())
+    };
+    let w = r#""wave":{"omega_rad_s":0.6283,"steepness":0.02}"#;
+    let cases: Vec<(&str, Vec<&str>, String, &str)> = vec![
+        (
+            "empty STL",
+            vec!["hydrostatics", "-"],
+            hull(&empty, ""),
+            "empty STL",
+        ),
+        (
+            "binary STL with a wrong triangle count",
+            vec!["hydrostatics", "-"],
+            hull(&trunc, ""),
+            "12 triangles",
+        ),
+        (
+            "ASCII STL with a bad vertex line",
+            vec!["hydrostatics", "-"],
+            hull(&garbage, ""),
+            "line 4",
+        ),
+        (
+            "open mesh",
+            vec!["hydrostatics", "-"],
+            hull(&open, r#","loading":{"kg_m":5}"#),
+            "open mesh",
+        ),
+        (
+            "mesh in millimetres",
+            vec!["hydrostatics", "-"],
+            hull(&mm, ""),
+            "millimetres",
+        ),
+        (
+            "GDF with a bad NPAN",
+            vec!["hydrostatics", "-"],
+            hull(&gdf_bad, ""),
+            "NPAN",
+        ),
+        (
+            "GDF with too few numbers",
+            vec!["hydrostatics", "-"],
+            hull(&gdf_short, ""),
+            "numbers",
+        ),
+        (
+            "hull file with one section",
+            vec!["hydrostatics", "-"],
+            hull(&json_bad, ""),
+            "at least two",
+        ),
+        (
+            "missing hull file",
+            vec!["hydrostatics", "-"],
+            hull("/no/such/hull.stl", ""),
+            "cannot read",
+        ),
+        (
+            "unknown built-in hull",
+            vec!["hydrostatics", "-"],
+            r#"{"hull":"titanic"}"#.into(),
+            "titanic",
+        ),
+        (
+            "scenario not JSON",
+            vec!["hydrostatics", "-"],
+            "{hull:".into(),
+            "scenario",
+        ),
+        (
+            "unknown scenario field",
+            vec!["simulate", "-"],
+            r#"{"speed":3}"#.into(),
+            "unknown field `speed`",
+        ),
+        (
+            "wrong type",
+            vec!["simulate", "-"],
+            r#"{"speed_m_s":"fast"}"#.into(),
+            "invalid type",
+        ),
+        (
+            "null where a number is needed (a JS NaN)",
+            vec!["simulate", "-"],
+            r#"{"duration_s":null}"#.into(),
+            "invalid type",
+        ),
+        (
+            "negative displacement",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"displacement_t":-5}}"#.into(),
+            "loading.displacement_t",
+        ),
+        (
+            "displacement above what the hull floats",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"displacement_t":30000}}"#.into(),
+            "can float",
+        ),
+        (
+            "KG above the deck",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"kg_m":20}}"#.into(),
+            "above the deck",
+        ),
+        (
+            "KG below the keel",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"kg_m":-1}}"#.into(),
+            "above the keel",
+        ),
+        (
+            "LCG off the hull",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"lcg_m":400}}"#.into(),
+            "loading.lcg_m",
+        ),
+        (
+            "zero kxx",
+            vec!["simulate", "-"],
+            r#"{"loading":{"kxx_m":0}}"#.into(),
+            "loading.kxx_m",
+        ),
+        (
+            "negative kyy",
+            vec!["simulate", "-"],
+            r#"{"loading":{"kyy_m":-3}}"#.into(),
+            "loading.kyy_m",
+        ),
+        (
+            "draft above the deck",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"displacement_t":null,"draft_m":30}}"#.into(),
+            "loading.draft_m",
+        ),
+        (
+            "zero density",
+            vec!["hydrostatics", "-"],
+            r#"{"water":{"density_kg_m3":0}}"#.into(),
+            "water.density_kg_m3",
+        ),
+        (
+            "negative gravity",
+            vec!["hydrostatics", "-"],
+            r#"{"water":{"gravity_m_s2":-9.81}}"#.into(),
+            "water.gravity_m_s2",
+        ),
+        (
+            "negative roll damping",
+            vec!["simulate", "-"],
+            r#"{"damping":{"alpha_per_s":-0.1}}"#.into(),
+            "damping.alpha_per_s",
+        ),
+        (
+            "negative wave frequency",
+            vec!["simulate", "-"],
+            r#"{"wave":{"omega_rad_s":-0.5}}"#.into(),
+            "wave.omega_rad_s",
+        ),
+        (
+            "breaking steepness",
+            vec!["simulate", "-"],
+            r#"{"wave":{"omega_rad_s":0.6283,"steepness":0.2}}"#.into(),
+            "breaking limit",
+        ),
+        (
+            "breaking height",
+            vec!["simulate", "-"],
+            r#"{"wave":{"omega_rad_s":0.6283,"height_m":30}}"#.into(),
+            "breaking limit",
+        ),
+        (
+            "beam-sea heading",
+            vec!["simulate", "-"],
+            r#"{"wave":{"omega_rad_s":0.6283,"heading_deg":90}}"#.into(),
+            "wave.heading_deg",
+        ),
+        (
+            "negative speed",
+            vec!["simulate", "-"],
+            r#"{"speed_m_s":-2}"#.into(),
+            "speed_m_s",
+        ),
+        (
+            "ship riding the wave",
+            vec!["simulate", "-"],
+            format!(r#"{{"speed_m_s":15.61,"wave":{{"omega_rad_s":0.6283,"heading_deg":0}}}}"#),
+            "rides the wave",
+        ),
+        (
+            "crest position above 1",
+            vec!["simulate", "-"],
+            r#"{"heeling":{"crest_position":1.5}}"#.into(),
+            "heeling.crest_position",
+        ),
+        (
+            "target dynamic angle of 95°",
+            vec!["heeling", "-"],
+            r#"{"heeling":{"target_dynamic_angle_deg":95}}"#.into(),
+            "target_dynamic_angle_deg",
+        ),
+        (
+            "target beyond the vanishing angle",
+            vec!["heeling", "-"],
+            r#"{"heeling":{"target_dynamic_angle_deg":85}}"#.into(),
+            "vanishing angle",
+        ),
+        (
+            "zero pulse length",
+            vec!["simulate", "-"],
+            r#"{"heeling":{"shape":"pulse","pulse_roll_periods":0}}"#.into(),
+            "pulse_roll_periods",
+        ),
+        (
+            "unknown moment shape",
+            vec!["simulate", "-"],
+            r#"{"heeling":{"shape":"ramp"}}"#.into(),
+            "unknown variant",
+        ),
+        (
+            "zero duration",
+            vec!["simulate", "-"],
+            r#"{"duration_s":0}"#.into(),
+            "duration_s",
+        ),
+        (
+            "absurd duration",
+            vec!["simulate", "-"],
+            r#"{"duration_s":1e9}"#.into(),
+            "duration_s",
+        ),
+        (
+            "zero tolerance",
+            vec!["simulate", "-"],
+            r#"{"solver":{"rtol":0}}"#.into(),
+            "solver.rtol",
+        ),
+        (
+            "unknown hydrodynamics path",
+            vec!["simulate", "-"],
+            format!(r#"{{"hydrodynamics":"/no/such/results",{w}}}"#),
+            "not found",
+        ),
+        (
+            "malformed WAMIT .1",
+            vec!["simulate", "-"],
+            format!(
+                r#"{{"hydrodynamics":{},{w}}}"#,
+                serde_json::to_string(&wamit).unwrap()
+            ),
+            "line 1",
+        ),
+        (
+            "empty hydrodynamics",
+            vec!["simulate", "-"],
+            r#"{"hydrodynamics":""}"#.into(),
+            "hydrodynamics",
+        ),
+        (
+            "gm-wave without a wave",
+            vec!["gm-wave", "-"],
+            "{}".into(),
+            "needs a wave",
+        ),
+        (
+            "sweep range outside [0, 1]",
+            vec!["sweep", "-", "--crest", "0:2:0.1"],
+            "{}".into(),
+            "crest.to",
+        ),
+        (
+            "sweep range not FROM:TO:STEP",
+            vec!["sweep", "-", "--crest", "a:b"],
+            "{}".into(),
+            "FROM:TO:STEP",
+        ),
+        (
+            "GZ step zero",
+            vec!["gz", "-", "--heel-step", "0"],
+            "{}".into(),
+            "heel_step_deg",
+        ),
+        (
+            "GZ range above 180°",
+            vec!["gz", "-", "--heel-max", "270"],
+            "{}".into(),
+            "heel_max_deg",
+        ),
+        (
+            "coefficients with hydrodynamics none",
+            vec!["coefficients", "-"],
+            r#"{"hydrodynamics":"none"}"#.into(),
+            "has no coefficients",
+        ),
+        (
+            "decay record with a non-number",
+            vec!["decay-fit", &csv_bad],
+            String::new(),
+            "decay_csv",
+        ),
+        (
+            "scenario file missing",
+            vec!["simulate", "/no/such/scenario.json"],
+            String::new(),
+            "cannot read",
+        ),
+    ];
+    let mut table = String::from("| # | bad input | command | message |\n|---|---|---|---|\n");
+    for (i, (name, args, stdin, needle)) in cases.iter().enumerate() {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        let (code, out, err) = run(&args, stdin);
+        let line = err.trim_end();
+        assert_ne!(code, 0, "{name}: exit 0");
+        assert!(out.is_empty(), "{name}: stdout {out}");
+        assert_eq!(line.lines().count(), 1, "{name}: not one line: {err}");
+        assert!(!err.contains("panicked"), "{name}: panic: {err}");
+        assert!(line.contains(needle), "{name}: `{line}` lacks `{needle}`");
+        table += &format!(
+            "| {} | {name} | `heelwave {}` | {} |\n",
+            i + 1,
+            args[0],
+            line.replace('|', "\\|")
+        );
+    }
+    let path = concat!(env!("CARGO_TARGET_TMPDIR"), "/bad_inputs.md");
+    let _ = std::fs::write(path, &table);
+    assert!(cases.len() >= 40);
+}
