@@ -22,6 +22,7 @@ pub mod hydrostatics;
 pub mod integrate;
 pub mod plot;
 pub mod pressure;
+pub mod reproduce;
 pub mod scenario;
 pub mod ship;
 pub mod simulation;

@@ -285,3 +285,88 @@ pub fn hull_outline(scenario: JsValue) -> Result<JsValue, JsValue> {
     let hull = s.load_hull(None).map_err(js_error)?;
     to_js(&crate::plot::hull_outline(&hull, 81))
 }
+
+// ---- The paper's analyses (issue 6 item 7): the functions of `api` and their charts
+// (`plot::analysis_charts`), each chart reading back the plain object its function returns.
+
+/// `gmWave(scenario, options)`: quasi-static GM in the scenario's wave against the crest
+/// position; options `{from, to, step}` (x/Lpp; default 0:1:0.05).
+#[wasm_bindgen(js_name = gmWave)]
+pub fn gm_wave(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let o: api::GmWaveRequest = options_from(options, "gm-wave options")?;
+    to_js(&api::gm_wave(&s, &o, None).map_err(js_error)?)
+}
+
+/// `spectrum(scenario)`: simulate the scenario and return the amplitude spectrum of the roll
+/// after the onset, its peaks, the natural roll and the encounter frequencies.
+#[wasm_bindgen]
+pub fn spectrum(scenario: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    to_js(&api::spectrum(&s, None).map_err(js_error)?)
+}
+
+/// `mathieu(scenario)`: the Ince–Strutt chart (101 × 41 grid) and the ship's operating point
+/// with its verdict.
+#[wasm_bindgen]
+pub fn mathieu(scenario: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    to_js(&api::mathieu(&s, None).map_err(js_error)?)
+}
+
+/// `decayFit(csvText)`: α, β, the period and the residual fitted to a roll-decay record
+/// (CSV of t s, roll deg).
+#[wasm_bindgen(js_name = decayFit)]
+pub fn decay_fit(csv_text: &str) -> Result<JsValue, JsValue> {
+    to_js(&api::decay_fit(csv_text).map_err(js_error)?)
+}
+
+/// `drawGmWave(canvasId, gmWave, scale)`: GM against crest position of a `gmWave()` result.
+#[wasm_bindgen(js_name = drawGmWave)]
+pub fn draw_gm_wave(canvas_id: &str, gm: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::plot::analysis_charts::GmWaveView = chart_input(gm, "gm-wave")?;
+    crate::plot::analysis_charts::draw_gm_wave(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawSpectrum(canvasId, spectrum, scale)`: the roll spectrum of a `spectrum()` result.
+#[wasm_bindgen(js_name = drawSpectrum)]
+pub fn draw_spectrum(canvas_id: &str, spec: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::plot::analysis_charts::SpectrumView = chart_input(spec, "spectrum")?;
+    crate::plot::analysis_charts::draw_spectrum(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawMathieu(canvasId, mathieu, scale)`: the Ince–Strutt chart of a `mathieu()` result.
+#[wasm_bindgen(js_name = drawMathieu)]
+pub fn draw_mathieu(canvas_id: &str, m: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::plot::analysis_charts::MathieuView = chart_input(m, "mathieu")?;
+    crate::plot::analysis_charts::draw_mathieu(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawDecayFit(canvasId, csvText, fit, scale)`: the decay record of the CSV text with the
+/// extrema and the fitted decay of a `decayFit()` result (the record alone when `fit` is
+/// null).
+#[wasm_bindgen(js_name = drawDecayFit)]
+pub fn draw_decay_fit(
+    canvas_id: &str,
+    csv_text: &str,
+    fit: JsValue,
+    scale: Option<f64>,
+) -> Result<(), JsValue> {
+    use crate::plot::analysis_charts::{draw_decay, DecayFitView, DecayRecord};
+    let record = DecayRecord::from_csv(csv_text).map_err(js_error)?;
+    let f: Option<DecayFitView> = if fit.is_undefined() || fit.is_null() {
+        None
+    } else {
+        Some(chart_input(fit, "decay fit")?)
+    };
+    draw_decay(
+        &canvas_area(canvas_id)?,
+        &record,
+        f.as_ref(),
+        &chart_style(scale),
+    )
+    .map_err(js_error)
+}

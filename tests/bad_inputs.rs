@@ -294,7 +294,7 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
         (
             "ship riding the wave",
             vec!["simulate", "-"],
-            format!(r#"{{"speed_m_s":15.61,"wave":{{"omega_rad_s":0.6283,"heading_deg":0}}}}"#),
+            r#"{"speed_m_s":15.61,"wave":{"omega_rad_s":0.6283,"heading_deg":0}}"#.to_string(),
             "rides the wave",
         ),
         (

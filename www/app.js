@@ -8,6 +8,7 @@ import { compileCore, Engine, Pool, Cancelled } from './engine.js';
 import * as state from './state.js';
 import { readHullFile } from './hullfile.js';
 import * as charts from './charts.js';
+import { setupAnalyses } from './analyses.js';
 
 const $ = (id) => document.getElementById(id);
 const KNOT = 1852 / 3600;
@@ -905,6 +906,16 @@ async function copyLink() {
   }
 }
 
+/** Write fitted roll damping into the form's α and β fields (the "use in scenario" button). */
+function applyDamping(alpha, beta) {
+  markAuto('alpha', false);
+  markAuto('beta', false);
+  setVal('alpha', alpha);
+  setVal('beta', beta);
+  onChange('alpha');
+  coreErrors.delete('beta');
+}
+
 // ---------------------------------------------------------------- hull files
 
 function setLoadedFile(file) {
@@ -1064,6 +1075,10 @@ async function main() {
   pageDefault.wave = { ...PAGE_WAVE };
   // The interface's default: strip theory computed from the hull.
   statEngine = new Engine(wasmModule);
+  setupAnalyses({
+    module: wasmModule, fmt, numberBox, applyDamping,
+    currentCase: () => notReady(readForm()),
+  });
   const r = restore();
   const notes = [...r.notes, ...writeForm(r.scenario, r.ui)];
   if (notes.length) showNotice(notes);

@@ -44,6 +44,10 @@ const drawers = {
   'chart-sweep': (id, d, s) => hw.drawSweep(id, d.runs, s),
   'chart-gz': (id, d, s) => hw.drawGzStyled(id, d.gz, d.heeling, s),
   'chart-profile': (id, d, s) => hw.drawWaveProfile(id, d.sim, d.hydro, d.outline, s),
+  'chart-gm-wave': (id, d, s) => hw.drawGmWave(id, d.gm, s),
+  'chart-spectrum': (id, d, s) => hw.drawSpectrum(id, d.spectrum, s),
+  'chart-mathieu': (id, d, s) => hw.drawMathieu(id, d.mathieu, s),
+  'chart-decay': (id, d, s) => hw.drawDecayFit(id, d.csv, d.fit, s),
 };
 
 /** Draw chart `id` from `data` (null: the placeholder `empty`). Errors go to the console. */

@@ -26,6 +26,11 @@ const jobs = {
   probe: (m) => { hw.sweepPositions(m.scenario, [], false); return true; },
   sweepPositions: (m) => hw.sweepPositions(m.scenario, m.positions, m.full,
     (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
+  // The paper's analyses (analyses.js).
+  gmWave: (m) => hw.gmWave(m.scenario, m.options),
+  spectrum: (m) => hw.spectrum(m.scenario),
+  mathieu: (m) => hw.mathieu(m.scenario),
+  decayFit: (m) => hw.decayFit(m.csv),
 };
 
 self.onmessage = async (ev) => {

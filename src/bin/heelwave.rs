@@ -98,6 +98,15 @@ mod cli {
             #[arg(long, default_value = "hulls")]
             out: String,
         },
+        /// Regenerate the paper's figures (SVG) and VALIDATION.md; --check compares the numbers.
+        Reproduce {
+            /// Output folder (figures/ and VALIDATION.md).
+            #[arg(long, default_value = "validation")]
+            out: String,
+            /// Recompute the numbers (no figures) and fail if they differ from OUT/VALIDATION.md.
+            #[arg(long)]
+            check: bool,
+        },
     }
 
     #[derive(clap::Args)]
@@ -332,6 +341,24 @@ mod cli {
                     eprintln!("wrote {path}");
                 }
                 Ok(())
+            }
+            Command::Reproduce { out, check } => {
+                let start = std::time::Instant::now();
+                let mut progress = |m: &str| {
+                    eprintln!("[{:6.1} s] {m}", start.elapsed().as_secs_f64());
+                };
+                let dir = std::path::Path::new(&out);
+                if check {
+                    match heelwave::reproduce::check(dir, &mut progress)? {
+                        None => {
+                            eprintln!("{out}/VALIDATION.md is up to date");
+                            Ok(())
+                        }
+                        Some(msg) => Err(Error::Io(msg)),
+                    }
+                } else {
+                    heelwave::reproduce::reproduce(dir, &mut progress)
+                }
             }
         }
     }

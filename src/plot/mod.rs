@@ -3,7 +3,9 @@
 //! Each takes the serde results of `api` and a drawing area; labels carry units.
 //! Depends on: plotters, `hydrostatics` (result types).
 
+pub mod analysis_charts;
 pub mod data;
+pub mod figures;
 pub mod profile;
 pub mod roll;
 pub mod stability;

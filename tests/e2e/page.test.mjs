@@ -400,3 +400,147 @@ test('phone-sized screen: one column, no sideways scrolling, readable charts', {
   assert.equal(focused, 'choose-file');
   await done();
 });
+
+/** Show the tab of an analysis and wait until its panel is visible. */
+async function openAnalysis(page, tab) {
+  await page.click(`#tab-${tab}`);
+  await page.waitForFunction((t) => !document.getElementById(`panel-${t}`).hidden, tab);
+}
+
+async function waitAnalysis(page, name, timeout = 60000) {
+  await page.waitForFunction((n) => !document.getElementById(`run-${n}`).disabled
+    && (document.getElementById(`${n}-numbers`).children.length > 0 || document.getElementById(`${n}-msg`).textContent !== ''), name, { timeout });
+  const msg = await page.textContent(`#${name}-msg`);
+  assert.equal(msg, '', `${name}: ${msg}`);
+}
+
+/** The decay record of the issue, made by the wasm module in Node, as CSV. */
+function decayCsv() {
+  const sim = hw.simulate({ hydrodynamics: 'none', heeling: { lever_m: 0 }, initial_heel_deg: 10, duration_s: 100 });
+  return `t_s,roll_deg\n${sim.series.t_s.map((t, i) => `${t},${sim.series.roll_deg[i]}`).join('\n')}\n`;
+}
+
+test('analyses: GM in waves, roll spectrum, Mathieu chart and decay fit', { timeout: 180000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  // The section is tabbed; the tabs work from the keyboard (arrows, Home, End).
+  await page.focus('#tab-gm');
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'tab-spectrum');
+  assert.equal(await page.isVisible('#panel-spectrum'), true);
+  assert.equal(await page.isHidden('#panel-gm'), true);
+  await page.keyboard.press('End');
+  assert.equal(await page.getAttribute('#tab-decay', 'aria-selected'), 'true');
+  await page.keyboard.press('Home');
+  assert.equal(await page.getAttribute('#tab-gm', 'aria-selected'), 'true');
+
+  // (1) GM in waves on the page's default wave (ω 0.6283, H/λ 1/50).
+  await page.click('#run-gm');
+  await waitAnalysis(page, 'gm');
+  const gmMin = await boxNumber(page, 'gm-numbers', 'GM smallest');
+  const gmMax = await boxNumber(page, 'gm-numbers', 'GM largest');
+  const gm0 = await boxNumber(page, 'gm-numbers', 'Still-water GM');
+  assert.ok(gmMin < gm0 && gm0 < gmMax, `GM ${gmMin} < ${gm0} < ${gmMax}`);
+  const refGm = hw.gmWave(scenarioOf(page.url()), { from: 0, to: 1, step: 0.05 });
+  assert.ok(Math.abs(gmMin - refGm.gm_min_m) < 0.0006 && Math.abs(gmMax - refGm.gm_max_m) < 0.0006, `GM ${gmMin}–${gmMax} vs ${refGm.gm_min_m}–${refGm.gm_max_m}`);
+  assert.ok(await nonBlankPixels(page, 'chart-gm-wave') > 8000, 'GM chart drawn');
+  await page.locator('#analyses').screenshot({ path: path.join(shots, 'analyses-gm-wave.png') });
+
+  // (2) Roll spectrum of a 60 s head-sea run without hydrodynamics.
+  await page.fill('#duration', '60');
+  await page.selectOption('#hydro', 'none');
+  await openAnalysis(page, 'spectrum');
+  await page.click('#run-spectrum');
+  await waitAnalysis(page, 'spectrum');
+  const s = scenarioOf(page.url());
+  assert.equal(s.duration_s, 60);
+  assert.equal(s.hydrodynamics, 'none');
+  const refSp = hw.spectrum(s);
+  const wn = await boxNumber(page, 'spectrum-numbers', 'Natural roll frequency');
+  const we = await boxNumber(page, 'spectrum-numbers', 'Encounter frequency');
+  assert.ok(Math.abs(wn - refSp.natural_roll_frequency_rad_s) < 0.00006, `ω_n ${wn}`);
+  assert.ok(Math.abs(we - 0.6283) < 0.00006, `ω_e ${we}`);
+  assert.match(await page.textContent('#spectrum-numbers'), /Largest peak at 0\.6\d+ rad\/s/);
+  assert.ok(await nonBlankPixels(page, 'chart-spectrum') > 8000, 'spectrum chart drawn');
+  await page.locator('#analyses').screenshot({ path: path.join(shots, 'analyses-spectrum.png') });
+
+  // (3) The Ince–Strutt chart with the operating point and its verdict (in the worker).
+  await openAnalysis(page, 'mathieu');
+  await page.click('#run-mathieu');
+  await waitAnalysis(page, 'mathieu', 90000);
+  const refM = hw.mathieu(scenarioOf(page.url()));
+  const verdict = await page.textContent('#mathieu-verdict');
+  assert.ok(verdict.includes(refM.operating_point.verdict), verdict);
+  assert.match(verdict, /^The ship is (stable|parametrically unstable)/);
+  const delta = await boxNumber(page, 'mathieu-numbers', 'δ');
+  assert.ok(Math.abs(delta - refM.operating_point.delta) < 0.00006, `δ ${delta}`);
+  assert.ok(await nonBlankPixels(page, 'chart-mathieu') > 8000, 'Mathieu chart drawn');
+  await page.locator('#analyses').screenshot({ path: path.join(shots, 'analyses-mathieu.png') });
+
+  // (4) Roll-decay fit of a record made by the core, then "use in scenario".
+  await openAnalysis(page, 'decay');
+  await page.click('#run-decay');
+  assert.match(await page.textContent('#decay-msg'), /Paste a record/);
+  await page.fill('#decay-csv', 't,roll\n0,1\n0.2,oops\n');
+  await page.click('#run-decay');
+  await page.waitForFunction(() => document.getElementById('decay-msg').textContent !== '');
+  assert.match(await page.textContent('#decay-msg'), /decay_csv.*line 3.*the roll `oops` is not a number/);
+  assert.equal(await page.getAttribute('#decay-csv', 'aria-invalid'), 'true');
+  assert.equal(await page.isDisabled('#decay-use'), true);
+  await page.locator('#panel-decay').screenshot({ path: path.join(shots, 'analyses-decay-bad-csv.png') });
+  // Loaded as a file.
+  await page.setInputFiles('#decay-file', { name: 'decay.csv', mimeType: 'text/csv', buffer: Buffer.from(decayCsv()) });
+  await page.waitForFunction(() => /decay\.csv loaded/.test(document.getElementById('decay-status').textContent));
+  await page.click('#run-decay');
+  await waitAnalysis(page, 'decay');
+  const alpha = await boxNumber(page, 'decay-numbers', 'Linear damping α');
+  const beta = await boxNumber(page, 'decay-numbers', 'Quadratic damping β');
+  assert.ok(Math.abs(alpha / 0.0085 - 1) < 0.05, `α ${alpha}`);
+  assert.ok(beta > 0.1 && beta < 0.15, `β ${beta}`);
+  assert.ok((await boxNumber(page, 'decay-numbers', 'Natural period')) > 9, 'period');
+  assert.ok(await nonBlankPixels(page, 'chart-decay') > 8000, 'decay chart drawn');
+  await page.locator('#analyses').screenshot({ path: path.join(shots, 'analyses-decay.png') });
+  await page.click('#decay-use');
+  const fitted = hw.decayFit(decayCsv());
+  assert.ok(Math.abs(Number(await page.inputValue('#alpha')) - fitted.alpha_per_s) < 1e-6);
+  assert.ok(Math.abs(Number(await page.inputValue('#beta')) - fitted.beta_per_rad) < 1e-5);
+  await page.waitForFunction((a) => {
+    const s = JSON.parse(new URLSearchParams(location.hash.slice(1)).get('s'));
+    return Math.abs(s.damping.alpha_per_s - a) < 1e-6;
+  }, fitted.alpha_per_s);
+  assert.equal(await page.evaluate(() => document.getElementById('alpha').classList.contains('auto')), false);
+  // Every chart is still there after switching tabs back.
+  await openAnalysis(page, 'gm');
+  assert.ok(await nonBlankPixels(page, 'chart-gm-wave') > 8000, 'GM chart redrawn');
+  // The results say when the form's case has changed since (here: the damping just written).
+  assert.match(await page.textContent('#gm-status'), /inputs changed since/);
+  // In still water GM in waves and the Mathieu chart say why not, next to their buttons.
+  await page.check('input[name="sea"][value="still"]');
+  await page.click('#run-gm');
+  await page.waitForFunction(() => /needs a wave/.test(document.getElementById('gm-msg').textContent));
+  await openAnalysis(page, 'mathieu');
+  await page.click('#run-mathieu');
+  await page.waitForFunction(() => /needs a wave/.test(document.getElementById('mathieu-msg').textContent));
+  assert.equal(await page.evaluate(() => document.getElementById('mathieu-numbers').children.length), 0, 'old numbers cleared');
+  assert.equal(await page.isHidden('#mathieu-verdict'), true);
+  await page.locator('#panel-mathieu').screenshot({ path: path.join(shots, 'analyses-mathieu-still-water.png') });
+  await done();
+});
+
+test('analyses on a phone: tabs fit, no sideways scrolling, charts readable', { timeout: 120000 }, async () => {
+  const { page, done } = await openPage({ viewport: { width: 390, height: 844 }, scale: 2 });
+  await waitStatus(page, 'Simulation done');
+  await page.click('#run-gm');
+  await waitAnalysis(page, 'gm');
+  await openAnalysis(page, 'decay');
+  await page.fill('#decay-csv', decayCsv());
+  await page.click('#run-decay');
+  await waitAnalysis(page, 'decay');
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 390, `page is ${width} px wide`);
+  assert.ok(await nonBlankPixels(page, 'chart-decay') > 8000, 'decay chart drawn');
+  await page.evaluate(() => document.getElementById('analyses').scrollIntoView({ block: 'start' }));
+  await page.screenshot({ path: path.join(shots, 'phone-analyses.png') });
+  await page.locator('#analyses').screenshot({ path: path.join(shots, 'phone-analyses-decay.png') });
+  await done();
+});

@@ -1,0 +1,728 @@
+//! Charts of the paper's analyses (issue 6): GM in the wave against the crest position
+//! (Fig. 9), the amplitude spectrum of the transient roll (Fig. 11), the Ince–Strutt chart
+//! with the ship's operating point (Fig. 18) and a roll-decay record with its fit (Fig. 6).
+//! Each reads a serde view of the matching `api` result (`gm_wave`, `spectrum`, `mathieu`,
+//! `decay_fit`), so the page passes the plain JS objects back as they are; unknown fields
+//! are ignored and absent ones default.
+//! Depends on: plotters, serde, `plot::style`, `api` and `analysis` (conversions).
+
+use super::roll::RED;
+use super::style::{draw_legend, fit_caption, split_for_legend, tick_format, Entry, Mark, Style};
+use super::{err, PlotResult, PALETTE};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::{Deserialize, Serialize};
+
+const GREY: RGBColor = RGBColor(90, 90, 90);
+const GREEN: RGBColor = RGBColor(0, 130, 90);
+/// Fill of the unstable regions of the Ince–Strutt chart.
+const TONGUE: RGBColor = RGBColor(240, 190, 150);
+
+/// The parts of a `gm_wave()` result the chart draws.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct GmWaveView {
+    /// Crest positions (x/Lpp).
+    pub crest_position: Vec<f64>,
+    /// GM at each (m).
+    pub gm_m: Vec<f64>,
+    /// Smallest GM (m).
+    pub gm_min_m: f64,
+    /// Largest GM (m).
+    pub gm_max_m: f64,
+    /// Still-water GM (m).
+    pub gm_still_water_m: f64,
+}
+
+impl From<&crate::analysis::gm_wave::GmInWave> for GmWaveView {
+    fn from(g: &crate::analysis::gm_wave::GmInWave) -> Self {
+        GmWaveView {
+            crest_position: g.crest_position.clone(),
+            gm_m: g.gm_m.clone(),
+            gm_min_m: g.gm_min_m,
+            gm_max_m: g.gm_max_m,
+            gm_still_water_m: g.gm_still_water_m,
+        }
+    }
+}
+
+/// The parts of a `spectrum()` result the chart draws.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SpectrumView {
+    /// Bin frequencies (rad/s).
+    pub omega_rad_s: Vec<f64>,
+    /// Roll amplitude per bin (deg).
+    pub amplitude: Vec<f64>,
+    /// The largest peaks (ω rad/s, amplitude deg).
+    pub peaks: Vec<(f64, f64)>,
+    /// Natural roll frequency (rad/s).
+    pub natural_roll_frequency_rad_s: f64,
+    /// Encounter frequency (rad/s; 0 in still water).
+    pub encounter_frequency_rad_s: f64,
+}
+
+impl From<&crate::api::SpectrumOut> for SpectrumView {
+    fn from(s: &crate::api::SpectrumOut) -> Self {
+        SpectrumView {
+            omega_rad_s: s.spectrum.omega_rad_s.clone(),
+            amplitude: s.spectrum.amplitude.clone(),
+            peaks: s.peaks.clone(),
+            natural_roll_frequency_rad_s: s.natural_roll_frequency_rad_s,
+            encounter_frequency_rad_s: s.encounter_frequency_rad_s,
+        }
+    }
+}
+
+/// The stability grid of a `mathieu()` result.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MathieuChartView {
+    /// δ values (columns).
+    pub delta: Vec<f64>,
+    /// ε values (rows).
+    pub epsilon: Vec<f64>,
+    /// Damping μ of the chart.
+    pub damping: f64,
+    /// `unstable[i][j]` at ε = `epsilon[i]`, δ = `delta[j]`.
+    pub unstable: Vec<Vec<bool>>,
+}
+
+/// The operating point of a `mathieu()` result.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct OperatingPointView {
+    /// δ = (ω_n/ω_e)².
+    pub delta: f64,
+    /// ε.
+    pub epsilon: f64,
+    /// μ = α/ω_e.
+    pub damping: f64,
+    /// Whether the upright roll stays bounded.
+    pub stable: bool,
+    /// The verdict sentence.
+    pub verdict: String,
+}
+
+/// The parts of a `mathieu()` result the chart draws.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MathieuView {
+    /// The δ–ε grid.
+    pub chart: MathieuChartView,
+    /// The ship's point.
+    pub operating_point: OperatingPointView,
+}
+
+impl From<&crate::api::MathieuOut> for MathieuView {
+    fn from(m: &crate::api::MathieuOut) -> Self {
+        MathieuView {
+            chart: MathieuChartView {
+                delta: m.chart.delta.clone(),
+                epsilon: m.chart.epsilon.clone(),
+                damping: m.chart.damping,
+                unstable: m.chart.unstable.clone(),
+            },
+            operating_point: OperatingPointView {
+                delta: m.operating_point.delta,
+                epsilon: m.operating_point.epsilon,
+                damping: m.operating_point.damping,
+                stable: m.operating_point.stable,
+                verdict: m.operating_point.verdict.clone(),
+            },
+        }
+    }
+}
+
+/// A roll-decay record: times (s) and roll (deg).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct DecayRecord {
+    /// Time (s).
+    pub t_s: Vec<f64>,
+    /// Roll (deg).
+    pub roll_deg: Vec<f64>,
+}
+
+impl DecayRecord {
+    /// The record of a CSV text (as `decay_fit` reads it).
+    ///
+    /// # Errors
+    /// As [`crate::analysis::roll_decay::parse_decay_csv`].
+    pub fn from_csv(text: &str) -> crate::Result<Self> {
+        let (t, roll) = crate::analysis::roll_decay::parse_decay_csv(text)?;
+        Ok(DecayRecord {
+            t_s: t,
+            roll_deg: roll.iter().map(|r| r.to_degrees()).collect(),
+        })
+    }
+}
+
+/// The parts of a `decay_fit()` result the chart draws.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct DecayFitView {
+    /// α (1/s).
+    pub alpha_per_s: f64,
+    /// β (1/rad).
+    pub beta_per_rad: f64,
+    /// ω (rad/s).
+    pub omega_rad_s: f64,
+    /// Cubic stiffness (1/rad²).
+    pub cubic_per_rad2: f64,
+    /// Offset (rad).
+    pub offset_rad: f64,
+    /// Roll about the offset at the first sample (rad).
+    pub initial_roll_rad: f64,
+    /// Roll rate at the first sample (rad/s).
+    pub initial_rate_rad_s: f64,
+    /// RMS residual (deg).
+    pub rms_residual_deg: f64,
+    /// Extrema of the record (t s, roll rad).
+    pub peaks: Vec<(f64, f64)>,
+}
+
+impl From<&crate::analysis::roll_decay::DecayFit> for DecayFitView {
+    fn from(f: &crate::analysis::roll_decay::DecayFit) -> Self {
+        DecayFitView {
+            alpha_per_s: f.alpha_per_s,
+            beta_per_rad: f.beta_per_rad,
+            omega_rad_s: f.omega_rad_s,
+            cubic_per_rad2: f.cubic_per_rad2,
+            offset_rad: f.offset_rad,
+            initial_roll_rad: f.initial_roll_rad,
+            initial_rate_rad_s: f.initial_rate_rad_s,
+            rms_residual_deg: f.rms_residual_deg,
+            peaks: f.peaks.clone(),
+        }
+    }
+}
+
+impl DecayFitView {
+    /// The fitted 1-DoF decay φ̈ + 2α φ̇ + β|φ̇|φ̇ + ω²(φ + cφ³) = 0 from the first sample at
+    /// the times `t` (s), offset included, in degrees (classical Runge–Kutta, at least 200
+    /// steps a period and 4 a sample interval). None if it runs away.
+    pub fn curve_deg(&self, t: &[f64]) -> Option<Vec<f64>> {
+        let (a, b, w, c) = (
+            self.alpha_per_s,
+            self.beta_per_rad,
+            self.omega_rad_s,
+            self.cubic_per_rad2,
+        );
+        if !(a.is_finite() && b.is_finite() && w.is_finite() && w > 0.0 && c.is_finite()) {
+            return None;
+        }
+        let f = |x: f64, v: f64| -> (f64, f64) {
+            (
+                v,
+                -2.0 * a * v - b * v.abs() * v - w * w * (x + c * x * x * x),
+            )
+        };
+        let h_max = 2.0 * std::f64::consts::PI / w / 200.0;
+        let (mut x, mut v) = (self.initial_roll_rad, self.initial_rate_rad_s);
+        let t0 = *t.first()?;
+        let mut out = Vec::with_capacity(t.len());
+        out.push((x + self.offset_rad).to_degrees());
+        let mut now = t0;
+        for &ti in &t[1..] {
+            let span = ti - now;
+            let n = ((span / h_max).ceil() as usize).clamp(4, 100_000);
+            let h = span / n as f64;
+            for _ in 0..n {
+                let k1 = f(x, v);
+                let k2 = f(x + 0.5 * h * k1.0, v + 0.5 * h * k1.1);
+                let k3 = f(x + 0.5 * h * k2.0, v + 0.5 * h * k2.1);
+                let k4 = f(x + h * k3.0, v + h * k3.1);
+                x += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+                v += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            }
+            if !(x.is_finite() && x.abs() < 10.0) {
+                return None;
+            }
+            now = ti;
+            out.push((x + self.offset_rad).to_degrees());
+        }
+        Some(out)
+    }
+}
+
+fn padded(lo: f64, hi: f64, pad: f64) -> (f64, f64) {
+    let (lo, hi) = if hi - lo < 1e-9 {
+        (lo - 0.1 * lo.abs().max(1.0), hi + 0.1 * hi.abs().max(1.0))
+    } else {
+        (lo, hi)
+    };
+    let d = (hi - lo) * pad;
+    (lo - d, hi + d)
+}
+
+/// GM in the wave against the crest position, with the still-water GM as a dashed line.
+pub fn draw_gm_wave<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    gm: &GmWaveView,
+    style: &Style,
+) -> PlotResult {
+    area.fill(&WHITE).map_err(err)?;
+    let s = |v: f64| style.ipx(v);
+    let pts: Vec<(f64, f64)> = gm
+        .crest_position
+        .iter()
+        .zip(&gm.gm_m)
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .map(|(x, y)| (*x, *y))
+        .collect();
+    let mut lo = pts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let mut hi = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    if gm.gm_still_water_m.is_finite() {
+        lo = lo.min(gm.gm_still_water_m);
+        hi = hi.max(gm.gm_still_water_m);
+    }
+    if !lo.is_finite() {
+        (lo, hi) = (0.0, 1.0);
+    }
+    let (ylo, yhi) = padded(lo, hi, 0.12);
+    let range = gm.gm_max_m - gm.gm_min_m;
+    let entries: Vec<Entry> = vec![
+        (
+            Mark::LineDot(PALETTE[0]),
+            format!(
+                "GM in the wave: {:.3}–{:.3} m (range {:.3} m)",
+                gm.gm_min_m, gm.gm_max_m, range
+            ),
+        ),
+        (
+            Mark::Dashed(BLACK, 1.5),
+            format!("still-water GM {:.3} m", gm.gm_still_water_m),
+        ),
+    ];
+    let (top, bottom) = split_for_legend(area, style, &entries);
+    let mut chart = ChartBuilder::on(&top)
+        .caption(
+            fit_caption(
+                area,
+                style,
+                17.0,
+                &[
+                    "Quasi-static GM in the wave against the crest position".into(),
+                    "GM in the wave".into(),
+                ],
+            ),
+            style.font(17.0),
+        )
+        .margin(style.px(10.0))
+        .margin_right(style.px(18.0))
+        .x_label_area_size(style.px(46.0))
+        .y_label_area_size(style.px(62.0))
+        .build_cartesian_2d(0.0..1.0, ylo..yhi)
+        .map_err(err)?;
+    let fy = tick_format(ylo, yhi);
+    chart
+        .configure_mesh()
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .x_desc("crest position x/Lpp (0 = AP, 1 = FP)")
+        .y_desc("GM (m)")
+        .y_label_formatter(&fy)
+        .x_labels(11)
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(DashedLineSeries::new(
+            vec![(0.0, gm.gm_still_water_m), (1.0, gm.gm_still_water_m)],
+            s(8.0),
+            s(5.0),
+            style.stroke(BLACK, 1.5),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(pts.clone(), style.stroke(PALETTE[0], 2.0)))
+        .map_err(err)?;
+    chart
+        .draw_series(
+            pts.into_iter()
+                .map(|p| Circle::new(p, s(3.5), PALETTE[0].filled())),
+        )
+        .map_err(err)?;
+    draw_legend(&bottom, style, &entries)?;
+    area.present().map_err(err)?;
+    Ok(())
+}
+
+/// Amplitude spectrum of the transient roll with the natural roll frequency and the
+/// encounter frequency marked, and the largest peaks dotted.
+pub fn draw_spectrum<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sp: &SpectrumView,
+    style: &Style,
+) -> PlotResult {
+    area.fill(&WHITE).map_err(err)?;
+    let s = |v: f64| style.ipx(v);
+    let (wn, we) = (
+        sp.natural_roll_frequency_rad_s,
+        sp.encounter_frequency_rad_s,
+    );
+    let nyq = sp.omega_rad_s.last().copied().unwrap_or(2.0);
+    let mut marks = wn.max(0.0);
+    if we.is_finite() && we > 0.0 {
+        marks = marks.max(we);
+    }
+    for p in &sp.peaks {
+        if p.0.is_finite() {
+            marks = marks.max(p.0);
+        }
+    }
+    let xmax = (2.5 * marks).max(1.0).min(nyq.max(0.1));
+    let pts: Vec<(f64, f64)> = sp
+        .omega_rad_s
+        .iter()
+        .zip(&sp.amplitude)
+        .filter(|(w, a)| **w <= xmax && a.is_finite())
+        .map(|(w, a)| (*w, *a))
+        .collect();
+    let amax = pts.iter().map(|p| p.1).fold(0.0f64, f64::max);
+    let yhi = if amax > 0.0 { amax * 1.15 } else { 1.0 };
+    let mut entries: Vec<Entry> = vec![
+        (
+            Mark::Line(PALETTE[0], 2.0),
+            "roll amplitude (Hann window)".into(),
+        ),
+        (
+            Mark::Line(PALETTE[2], 4.0),
+            format!("natural roll frequency ω_n = {wn:.3} rad/s"),
+        ),
+    ];
+    if we > 0.0 {
+        entries.push((
+            Mark::Dashed(PALETTE[1], 2.0),
+            format!("encounter frequency ω_e = {we:.3} rad/s"),
+        ));
+    } else {
+        entries.push((
+            Mark::Line(WHITE, 1.0),
+            "still water: no encounter frequency".into(),
+        ));
+    }
+    if sp.peaks.iter().any(|p| p.0 > 1e-6) {
+        entries.push((Mark::Dot(PALETTE[3]), "largest peaks".into()));
+    }
+    let (top, bottom) = split_for_legend(area, style, &entries);
+    let mut chart = ChartBuilder::on(&top)
+        .caption(
+            fit_caption(
+                area,
+                style,
+                17.0,
+                &[
+                    "Amplitude spectrum of the roll after the onset".into(),
+                    "Roll spectrum".into(),
+                ],
+            ),
+            style.font(17.0),
+        )
+        .margin(style.px(10.0))
+        .margin_right(style.px(18.0))
+        .x_label_area_size(style.px(46.0))
+        .y_label_area_size(style.px(62.0))
+        .build_cartesian_2d(0.0..xmax, 0.0..yhi)
+        .map_err(err)?;
+    let (fx, fy) = (tick_format(0.0, xmax), tick_format(0.0, yhi));
+    chart
+        .configure_mesh()
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .x_desc("frequency ω (rad/s)")
+        .y_desc("roll amplitude (deg)")
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .draw()
+        .map_err(err)?;
+    let vline = |x: f64, c: RGBColor| {
+        DashedLineSeries::new(
+            vec![(x, 0.0), (x, yhi)],
+            s(7.0),
+            s(4.0),
+            style.stroke(c, 2.0),
+        )
+    };
+    // ω_n wide and solid under the dashed ω_e: both stay visible when they coincide.
+    if wn > 0.0 && wn <= xmax {
+        chart
+            .draw_series(LineSeries::new(
+                vec![(wn, 0.0), (wn, yhi)],
+                style
+                    .stroke(PALETTE[2], 4.0)
+                    .color
+                    .mix(0.7)
+                    .stroke_width(style.px(4.0)),
+            ))
+            .map_err(err)?;
+    }
+    if we > 0.0 && we <= xmax {
+        chart.draw_series(vline(we, PALETTE[1])).map_err(err)?;
+    }
+    chart
+        .draw_series(LineSeries::new(pts, style.stroke(PALETTE[0], 2.0)))
+        .map_err(err)?;
+    chart
+        .draw_series(
+            sp.peaks
+                .iter()
+                .filter(|p| p.0 > 1e-6 && p.0 <= xmax && p.1.is_finite())
+                .map(|p| Circle::new(*p, s(4.5), PALETTE[3].filled())),
+        )
+        .map_err(err)?;
+    draw_legend(&bottom, style, &entries)?;
+    area.present().map_err(err)?;
+    Ok(())
+}
+
+/// Spacing of a grid's axis (half a cell either side of a node), 0 for one node.
+fn half_step(v: &[f64]) -> f64 {
+    if v.len() < 2 {
+        0.0
+    } else {
+        0.5 * (v[v.len() - 1] - v[0]) / (v.len() - 1) as f64
+    }
+}
+
+/// The Ince–Strutt chart: the unstable regions of the damped Mathieu equation shaded on
+/// δ–ε, with the ship's operating point (green if stable, red if not) and its verdict.
+pub fn draw_mathieu<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    m: &MathieuView,
+    style: &Style,
+) -> PlotResult {
+    area.fill(&WHITE).map_err(err)?;
+    let s = |v: f64| style.ipx(v);
+    let c = &m.chart;
+    let (d0, d1) = (
+        c.delta.first().copied().unwrap_or(0.0),
+        c.delta.last().copied().unwrap_or(2.5),
+    );
+    let (e0, e1) = (
+        c.epsilon.first().copied().unwrap_or(0.0),
+        c.epsilon.last().copied().unwrap_or(1.0),
+    );
+    let (hd, he) = (half_step(&c.delta), half_step(&c.epsilon));
+    let (x0, x1) = (d0 - hd, if d1 - hd > d0 { d1 + hd } else { d0 + 1.0 });
+    let (y0, y1) = (e0 - he, if e1 - he > e0 { e1 + he } else { e0 + 1.0 });
+    let (x0, y0) = (x0.max(0.0).min(d0), y0.max(0.0).min(e0));
+    let p = &m.operating_point;
+    let inside = p.delta >= x0 && p.delta <= x1 && p.epsilon >= y0 && p.epsilon <= y1;
+    let pc = if p.stable { GREEN } else { RED };
+    let entries: Vec<Entry> = vec![
+        (
+            Mark::Fill(TONGUE),
+            format!("unstable (damping μ = {:.4})", c.damping),
+        ),
+        (
+            Mark::Dot(pc),
+            format!(
+                "ship: δ = {:.3}, ε = {:.3} — {}{}",
+                p.delta,
+                p.epsilon,
+                if p.stable { "stable" } else { "UNSTABLE" },
+                if inside { "" } else { " (off the chart)" }
+            ),
+        ),
+    ];
+    let (top, bottom) = split_for_legend(area, style, &entries);
+    let mut chart = ChartBuilder::on(&top)
+        .caption(
+            fit_caption(
+                area,
+                style,
+                17.0,
+                &[
+                    "Ince–Strutt chart of the damped Mathieu equation".into(),
+                    "Ince–Strutt chart".into(),
+                ],
+            ),
+            style.font(17.0),
+        )
+        .margin(style.px(10.0))
+        .margin_right(style.px(18.0))
+        .x_label_area_size(style.px(46.0))
+        .y_label_area_size(style.px(58.0))
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    let (fx, fy) = (tick_format(x0, x1), tick_format(y0, y1));
+    // Runs of unstable cells along each row, one rectangle each.
+    let mut cells = vec![];
+    for (i, row) in c.unstable.iter().enumerate() {
+        let Some(&e) = c.epsilon.get(i) else { break };
+        let mut j = 0;
+        while j < row.len().min(c.delta.len()) {
+            if !row[j] {
+                j += 1;
+                continue;
+            }
+            let start = j;
+            while j < row.len().min(c.delta.len()) && row[j] {
+                j += 1;
+            }
+            let (a, b) = (c.delta[start] - hd, c.delta[j - 1] + hd);
+            cells.push(Rectangle::new(
+                [(a.max(x0), (e - he).max(y0)), (b.min(x1), (e + he).min(y1))],
+                TONGUE.filled(),
+            ));
+        }
+    }
+    chart.draw_series(cells).map_err(err)?;
+    chart
+        .configure_mesh()
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .x_desc("δ = (ω_n/ω_e)²")
+        .y_desc("ε = g GM_a/(kxx² ω_e²)")
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .light_line_style(TRANSPARENT)
+        .draw()
+        .map_err(err)?;
+    // Where the tongues start on ε = 0: δ = k²/4.
+    let ticks = (1..=6)
+        .map(|k| (k * k) as f64 / 4.0)
+        .filter(|d| *d > x0 && *d < x1)
+        .map(|d| {
+            DashedLineSeries::new(
+                vec![(d, y0), (d, y1)],
+                s(3.0),
+                s(5.0),
+                style.stroke(GREY, 1.0),
+            )
+        });
+    for t in ticks {
+        chart.draw_series(t).map_err(err)?;
+    }
+    let (px, py) = (p.delta.clamp(x0, x1), p.epsilon.clamp(y0, y1));
+    if px.is_finite() && py.is_finite() {
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at((px, py))
+                    + Circle::new((0, 0), s(7.0), pc.filled())
+                    + Circle::new((0, 0), s(7.0), style.stroke(BLACK, 1.5)),
+            ))
+            .map_err(err)?;
+    }
+    draw_legend(&bottom, style, &entries)?;
+    area.present().map_err(err)?;
+    Ok(())
+}
+
+/// A roll-decay record with the extrema the fit found and, when the fit is given, the
+/// fitted 1-DoF decay over it.
+pub fn draw_decay<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    record: &DecayRecord,
+    fit: Option<&DecayFitView>,
+    style: &Style,
+) -> PlotResult {
+    area.fill(&WHITE).map_err(err)?;
+    let s = |v: f64| style.ipx(v);
+    let n = record.t_s.len().min(record.roll_deg.len());
+    let pts: Vec<(f64, f64)> = (0..n)
+        .map(|i| (record.t_s[i], record.roll_deg[i]))
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
+    let model = fit.and_then(|f| f.curve_deg(&record.t_s[..n]));
+    let (t0, t1) = match (pts.first(), pts.last()) {
+        (Some(a), Some(b)) if b.0 > a.0 => (a.0, b.0),
+        (Some(a), _) => (a.0, a.0 + 1.0),
+        _ => (0.0, 1.0),
+    };
+    let mut lo = pts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let mut hi = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    if !lo.is_finite() {
+        (lo, hi) = (-1.0, 1.0);
+    }
+    let (ylo, yhi) = padded(lo, hi, 0.08);
+    let mut entries: Vec<Entry> = vec![(Mark::Line(PALETTE[0], 2.0), "record".into())];
+    if let Some(f) = fit {
+        if model.is_some() {
+            entries.push((
+                Mark::Dashed(PALETTE[1], 2.0),
+                format!(
+                    "fit: α = {:.5} 1/s, β = {:.4} 1/rad (rms {:.3}°)",
+                    f.alpha_per_s, f.beta_per_rad, f.rms_residual_deg
+                ),
+            ));
+        }
+        if !f.peaks.is_empty() {
+            entries.push((Mark::Dot(PALETTE[3]), "roll extrema".into()));
+        }
+    } else {
+        entries.push((Mark::Line(WHITE, 1.0), "no fit yet".into()));
+    }
+    let (top, bottom) = split_for_legend(area, style, &entries);
+    let mut chart = ChartBuilder::on(&top)
+        .caption(
+            fit_caption(
+                area,
+                style,
+                17.0,
+                &[
+                    "Roll decay: record and fitted model".into(),
+                    "Roll decay".into(),
+                ],
+            ),
+            style.font(17.0),
+        )
+        .margin(style.px(10.0))
+        .margin_right(style.px(18.0))
+        .x_label_area_size(style.px(42.0))
+        .y_label_area_size(style.px(58.0))
+        .build_cartesian_2d(t0..t1, ylo..yhi)
+        .map_err(err)?;
+    let (fx, fy) = (tick_format(t0, t1), tick_format(ylo, yhi));
+    chart
+        .configure_mesh()
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .x_desc("time t (s)")
+        .y_desc("roll φ (deg)")
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(pts, style.stroke(PALETTE[0], 2.0)))
+        .map_err(err)?;
+    if let Some(m) = &model {
+        let line: Vec<(f64, f64)> = record.t_s[..n]
+            .iter()
+            .zip(m)
+            .map(|(t, y)| (*t, *y))
+            .collect();
+        chart
+            .draw_series(DashedLineSeries::new(
+                line,
+                s(7.0),
+                s(4.0),
+                style.stroke(PALETTE[1], 2.0),
+            ))
+            .map_err(err)?;
+    }
+    if let Some(f) = fit {
+        chart
+            .draw_series(
+                f.peaks
+                    .iter()
+                    .map(|(t, r)| (*t, r.to_degrees()))
+                    .filter(|(t, r)| t.is_finite() && r.is_finite())
+                    .map(|p| Circle::new(p, s(4.0), PALETTE[3].filled())),
+            )
+            .map_err(err)?;
+    }
+    draw_legend(&bottom, style, &entries)?;
+    area.present().map_err(err)?;
+    Ok(())
+}
