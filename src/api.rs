@@ -1044,3 +1044,54 @@ pub fn decay_fit(csv: &str) -> Result<crate::analysis::roll_decay::DecayFit> {
     let (t, roll) = crate::analysis::roll_decay::parse_decay_csv(csv)?;
     crate::analysis::roll_decay::fit_decay(&t, &roll)
 }
+
+/// `heelwave gz-wave`: the GZ curve on the scenario's wave with its crest at
+/// `heeling.crest_position`, quasi-static (balanced in sinkage and trim), beside the
+/// still-water curve.
+pub fn gz_wave(
+    scenario: &Scenario,
+    request: &GzRequest,
+    read: HullReader,
+) -> Result<crate::analysis::gm_wave::GzInWave> {
+    let Some(w) = &scenario.wave else {
+        return Err(Error::field(
+            "wave",
+            "null",
+            "gz-wave needs a wave: give wave.omega_rad_s and its height or steepness",
+        ));
+    };
+    if !(request.heel_max_deg.is_finite()
+        && request.heel_max_deg > 0.0
+        && request.heel_max_deg <= 90.0)
+    {
+        return Err(Error::field(
+            "heel_max_deg",
+            request.heel_max_deg,
+            "must be in (0, 90] deg",
+        ));
+    }
+    if !(request.heel_step_deg.is_finite()
+        && request.heel_step_deg >= 0.5
+        && request.heel_step_deg <= request.heel_max_deg)
+    {
+        return Err(Error::field(
+            "heel_step_deg",
+            request.heel_step_deg,
+            "must be between 0.5 deg and heel_max_deg",
+        ));
+    }
+    let (ship, _) = resolve(scenario, read)?;
+    let wave = crate::waves::RegularWave::new(
+        w.height(ship.g),
+        w.omega_rad_s,
+        w.heading_deg.to_radians(),
+        ship.g,
+    );
+    crate::analysis::gm_wave::gz_in_wave(
+        &ship,
+        &wave,
+        scenario.heeling.crest_position,
+        request.heel_max_deg.to_radians(),
+        request.heel_step_deg.to_radians(),
+    )
+}

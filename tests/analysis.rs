@@ -80,3 +80,25 @@ fn gm_in_waves_of_dtmb5415_varies_by_half_a_metre() {
     );
     assert!(out.gm_min_m < out.gm_still_water_m && out.gm_max_m > out.gm_still_water_m);
 }
+
+#[test]
+fn gz_in_waves_is_lower_with_the_crest_amidships_than_in_the_trough() {
+    // λ = Lpp, H = λ/50 (Fig. 9's wave): the crest amidships lowers the righting lever (the
+    // ends come out of the water), the trough amidships raises it; both start at GZ(0) = 0.
+    let omega = (2.0 * std::f64::consts::PI * 9.81 / 142.0f64).sqrt();
+    let scen = |c: f64| {
+        Scenario::from_json(&format!(r#"{{"wave":{{"omega_rad_s":{omega},"steepness":0.02}},"heeling":{{"crest_position":{c}}}}}"#)).unwrap()
+    };
+    let req = api::GzRequest {
+        heel_max_deg: 30.0,
+        heel_step_deg: 10.0,
+    };
+    let crest = api::gz_wave(&scen(0.5), &req, None).unwrap();
+    let trough = api::gz_wave(&scen(0.0), &req, None).unwrap();
+    // Zero to the balance residual (the upright balance on the wave converges to ~1e-8 m).
+    assert!(crest.gz_m[0].abs() < 1e-6 && trough.gz_m[0].abs() < 1e-6);
+    for i in 1..crest.gz_m.len() {
+        assert!(crest.gz_m[i] < crest.gz_still_water_m[i], "crest {i}");
+        assert!(trough.gz_m[i] > trough.gz_still_water_m[i], "trough {i}");
+    }
+}

@@ -85,3 +85,50 @@ pub fn gm_in_wave(ship: &Ship, wave: &RegularWave, positions: &[f64]) -> Result<
     out.gm_max_m = out.gm_m.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     Ok(out)
 }
+
+/// The GZ curve on a frozen wave with its crest at `crest` (x/Lpp), sinkage and trim free.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct GzInWave {
+    /// Crest position (x/Lpp).
+    pub crest_position: f64,
+    /// Heel angles (deg).
+    pub heel_deg: Vec<f64>,
+    /// Righting lever on the wave (m).
+    pub gz_m: Vec<f64>,
+    /// Righting lever in still water at the same heels (m), for comparison.
+    pub gz_still_water_m: Vec<f64>,
+}
+
+/// GZ on the wave at heels 0..=`heel_max` by `heel_step` (rad), continuing each balance from
+/// the previous heel.
+pub fn gz_in_wave(
+    ship: &Ship,
+    wave: &RegularWave,
+    crest: f64,
+    heel_max: f64,
+    heel_step: f64,
+) -> Result<GzInWave> {
+    let mut ws = Workspace::default();
+    let x = ship.hull.ap_x_m + crest * ship.hull.lpp_m;
+    let (w, t) = frozen_at_crest(ship, wave, x);
+    let surface = FrozenWave { wave: &w, t };
+    let up = crate::hydrostatics::equilibrium(ship, 0.0)?;
+    let n = (heel_max / heel_step).round() as usize;
+    let mut out = GzInWave {
+        crest_position: crest,
+        ..GzInWave::default()
+    };
+    let (mut sw, mut ss) = ((up.z_g, up.trim), (up.z_g, up.trim));
+    for i in 0..=n {
+        let phi = heel_step * i as f64;
+        let (p, gz) = balance_at_heel_on(ship, phi, Some(sw), &surface, &mut ws)?;
+        sw = (p.z_g, p.trim);
+        let (q, gz0) =
+            balance_at_heel_on(ship, phi, Some(ss), &crate::pressure::StillWater, &mut ws)?;
+        ss = (q.z_g, q.trim);
+        out.heel_deg.push(phi.to_degrees());
+        out.gz_m.push(gz);
+        out.gz_still_water_m.push(gz0);
+    }
+    Ok(out)
+}

@@ -89,6 +89,17 @@ mod cli {
             /// CSV file, `-` for standard input.
             record: String,
         },
+        /// GZ curve on the scenario's wave with its crest at heeling.crest_position.
+        GzWave {
+            #[command(flatten)]
+            common: Common,
+            /// Largest heel (deg).
+            #[arg(long, default_value_t = 60.0)]
+            heel_max: f64,
+            /// Heel step (deg).
+            #[arg(long, default_value_t = 5.0)]
+            heel_step: f64,
+        },
         /// Regenerate the shipped hull files in hulls/ from shared/data/dtmb5415.
         MakeHulls {
             /// Folder with dtmb5415_sections_L142.0.csv.
@@ -324,6 +335,20 @@ mod cli {
             Command::DecayFit { record } => {
                 let text = read_scenario_text(&Some(record))?;
                 print(&api::decay_fit(&text)?, false)
+            }
+            Command::GzWave {
+                common,
+                heel_max,
+                heel_step,
+            } => {
+                let req = api::GzRequest {
+                    heel_max_deg: heel_max,
+                    heel_step_deg: heel_step,
+                };
+                print(
+                    &api::gz_wave(&read_scenario(&common.scenario)?, &req, Some(reader))?,
+                    common.csv,
+                )
             }
             Command::MakeHulls { data, out } => {
                 let csv = read_file(&format!("{data}/dtmb5415_sections_L142.0.csv"))?;
