@@ -135,11 +135,10 @@ fn wamit(ship: &Ship, path: &str, omega: f64, speed: f64, heading: f64) -> Resul
         }
     };
     let results = PanelCodeResults::new(rad, ex(".3")?, ex(".3fk")?, ex(".3sc")?)?;
-    // The files' origin: on the still water plane, vertically through G (the usual choice);
-    // ULEN = 1 m.
-    let (pose, _) = crate::hydrostatics::hydrostatics(ship)?;
+    // The files' moments and phases are about G (the rotation centre given to the panel code,
+    // as in tests/data/capytaine); ULEN = 1 m.
     results
-        .with_origin(0.0, -pose.z_g)
+        .with_origin(0.0, 0.0)
         .coefficients(omega, speed, heading, ship.rho, ship.g, 1.0)
 }
 

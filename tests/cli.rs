@@ -260,3 +260,33 @@ fn time_domain_and_analysis_commands_print_the_interface_fields() {
     assert_ne!(code, 0);
     assert!(err.contains("crest.to"), "{err}");
 }
+
+#[test]
+fn panel_code_results_drive_the_time_domain() {
+    // The Capytaine (3D BEM) results of tests/data/capytaine in place of strip theory: same
+    // head-sea case, the dynamic angle within 1° of strip theory's (their B55 and heave
+    // diffraction differ, tests/capytaine.rs).
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/capytaine/dtmb5415");
+    let case = |h: &str| {
+        format!(
+            r#"{{"hydrodynamics":{},"wave":{{"omega_rad_s":0.6283,"steepness":0.02}},"duration_s":20}}"#,
+            serde_json::to_string(h).unwrap()
+        )
+    };
+    let angle = |h: &str| {
+        let (code, out, err) = run(&["simulate", "-"], &case(h));
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        (
+            v["dynamic_angle_deg"].as_f64().unwrap(),
+            v["hydrodynamics"].as_str().unwrap().to_string(),
+        )
+    };
+    let (bem, method) = angle(path);
+    let (strip, _) = angle("strip");
+    assert!(method.starts_with("panel-code results"), "{method}");
+    assert!(
+        (bem - strip).abs() < 1.0,
+        "panel code {bem} vs strip {strip}"
+    );
+}
