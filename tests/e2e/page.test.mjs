@@ -204,7 +204,7 @@ test('new user: following sea at 7.8 m/s, default sweep, shows angles above 30°
   assert.ok(m, st);
   assert.equal(Number(m[1]), 21);
   console.log(`# 21-position sweep in Chromium: ${m[2]} s on ${m[3]} workers (${st})`);
-  assert.ok(Number(m[2]) < 10, `sweep took ${m[2]} s`);
+  // The time is reported, not asserted (timings belong to benchmarks: BENCHMARKS.md).
   const largest = await boxNumber(page, 'sweep-numbers', 'Largest dynamic angle');
   assert.ok(largest > 30, `largest dynamic angle ${largest}`);
   assert.match(await page.textContent('#sweep-numbers'), /Positions above 30\.0°\s*([1-9]\d*) of 21/);
