@@ -403,7 +403,7 @@ fn dtmb5415_forward_speed_terms() {
 
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
-fn dtmb5415_one_frequency_is_fast() {
+fn dtmb5415_one_frequency_costs_one_solve_per_station_and_is_cached() {
     let ship = dtmb();
     let model = StripModel::new(&ship).unwrap();
     let t = std::time::Instant::now();
@@ -416,8 +416,16 @@ fn dtmb5415_one_frequency_is_fast() {
         cost.solves_2d,
         cost.solve_seconds.unwrap() * 1e3
     );
-    // Release builds take 20–40 ms; the test profile (opt-level 2) is given room.
-    assert!(dt < 0.2, "{dt} s");
+    // Timings belong to benchmarks; what is asserted is the work: one 2D solve per station
+    // (25 stations and the transom section), and none at all for a repeated frequency (the
+    // cache a sweep relies on).
+    assert_eq!(cost.solves_2d, 26, "2D solves for one frequency");
+    model.coefficients(1.1, 0.0, PI).unwrap();
+    assert_eq!(
+        model.cost().solves_2d,
+        26,
+        "a repeated frequency is served from the cache"
+    );
 }
 
 #[test]
