@@ -162,6 +162,9 @@ pub fn simulate_in(
     let mut model = case.model(case.schedule(run.t_on));
     for s in &run.samples {
         series.push(simulation::series_row(&case, s));
+        series
+            .wave_elevation_at_g_m
+            .push(case.elevation_at_g(s.0, &s.1));
         if let Some(l) = loads.as_mut() {
             l.push(&model.loads(s.0, &s.1));
         }
@@ -185,6 +188,10 @@ pub fn simulate_in(
         natural_roll_period_s: case.roll_period,
         gm_m: case.stability.gm,
         encounter_frequency_rad_s: case.omega_e,
+        sea_state: inputs
+            .sea
+            .as_ref()
+            .map(|s| crate::outputs::SeaStateOut::of(s, case.omega_e)),
         wave_length_m: case.wave.map(|w| crate::waves::wavelength(w.omega, g)),
         wave_height_m: case.wave.map(|w| 2.0 * w.amplitude),
         settle_time_s: case.t_settle,
@@ -255,6 +262,7 @@ pub fn sweep_at_in(
         crest_sweep::check_position("crest_position", c)?;
     }
     let inputs = crate::resolve::resolve(scenario, read)?;
+    inputs.refuse_sea("sweep")?;
     let work = Work::Sweep {
         positions: positions.len(),
         full,

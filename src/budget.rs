@@ -52,6 +52,11 @@ pub const BALANCE_INTEGRALS: f64 = 15.0;
 /// Default work limit (s on the reference core): what a user waits for without wondering
 /// whether the tool hangs. A default simulate costs about 0.3 s, a default sweep 2 s.
 pub const DEFAULT_LIMIT_S: f64 = 60.0;
+/// Cost of a pressure integral in an irregular sea relative to a regular one, per component:
+/// the batched integral with 200 components measured 20.6–22 times the regular-wave one
+/// (`BENCHMARKS.md`, irregular sea), about 1 + 0.1 per component.
+pub const IRREGULAR_COST_PER_COMPONENT: f64 = 0.1;
+
 /// Most crest positions of a sweep or gm-wave, and most frequencies, ever listed (the budget
 /// refuses most such requests well before; this bounds the list itself).
 pub const MAX_ITEMS: usize = 10_000;
@@ -143,6 +148,26 @@ pub enum Work<'a> {
         /// Heels.
         points: usize,
     },
+    /// `probability`: one realisation of `record_s` seconds after the start-up per seed,
+    /// `onsets` branches of at most `each_s` seconds on each.
+    Probability {
+        /// Seeds (realisations).
+        seeds: usize,
+        /// Onsets on each realisation.
+        onsets: usize,
+        /// Length of each realisation after the start-up (s).
+        record_s: f64,
+        /// Longest branch (s).
+        each_s: f64,
+    },
+    /// `roll-stats`: one realisation of `record_s` seconds after the start-up per seed,
+    /// no moment.
+    RollStats {
+        /// Seeds (realisations).
+        seeds: usize,
+        /// Length of each realisation after the start-up (s).
+        record_s: f64,
+    },
     /// `coefficients` or `rao` at these frequencies, `rao --time-domain` with a run at each.
     Frequencies {
         /// Wave frequencies (rad/s).
@@ -164,13 +189,39 @@ fn motion_periods(inputs: &Inputs) -> Result<[f64; 3]> {
 /// The encounter period (s) of the scenario's wave at its speed, None in still water or when
 /// the encounter frequency is too low to run (`simulation` refuses that itself).
 fn encounter_period(inputs: &Inputs) -> Option<f64> {
-    let w = inputs.wave.as_ref()?;
+    let representative = inputs
+        .sea
+        .as_ref()
+        .map(|s| s.representative_wave(inputs.ship.g));
+    let w = inputs.wave.as_ref().or(representative.as_ref())?;
     let we = w.encounter_frequency(inputs.speed);
     (we >= crate::simulation::MIN_ENCOUNTER_FREQUENCY).then(|| 2.0 * PI / we)
 }
 
 /// Simulated time (s) of the shared start-up: ramp and settling (six encounter periods) and
 /// the onset window (1.25 more), or the still-water lead.
+/// The cost of one right-hand side in the scenario's sea relative to a regular wave (1
+/// without an irregular sea).
+fn sea_factor(inputs: &Inputs) -> f64 {
+    inputs.sea.as_ref().map_or(1.0, |s| {
+        1.0 + IRREGULAR_COST_PER_COMPONENT * s.sea.components.components.len() as f64
+    })
+}
+
+/// Frequencies the coefficient source is evaluated at for an irregular sea's diffraction
+/// (`sea::excitation`); 0 without one.
+fn sea_frequencies(inputs: &Inputs) -> usize {
+    use crate::sea::excitation::{EXACT_COMPONENTS, GRID_FREQUENCIES};
+    inputs.sea.as_ref().map_or(0, |s| {
+        let n = s.sea.components.components.len();
+        if n <= EXACT_COMPONENTS {
+            n
+        } else {
+            GRID_FREQUENCIES
+        }
+    })
+}
+
 fn startup_s(te: Option<f64>) -> f64 {
     use crate::simulation::{RAMP_PERIODS, SETTLE_PERIODS, STILL_WATER_LEAD_S};
     match te {
@@ -231,15 +282,49 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             runs = branches;
             simulated = startup_s(te) + branches as f64 * each;
             evaluations = rate * simulated;
-            integrals += STABILITY_INTEGRALS + evaluations;
+            integrals += STABILITY_INTEGRALS + evaluations * sea_factor(inputs);
             if strip && te.is_some() {
                 solves += STRIP_SOLVES_PER_FREQUENCY;
+                solves += sea_frequencies(inputs) as f64 * STRIP_SOLVES_PER_FREQUENCY;
+            }
+            if inputs.sea.is_some() {
+                field("sea_state.component_count");
             }
             for f in ["duration_s", "solver.rtol", "solver.atol"] {
                 field(f);
             }
             if period < 0.5 {
                 field("loading.kxx_m / loading.kyy_m (the shortest motion period)");
+            }
+        }
+        Work::Probability { seeds, .. } | Work::RollStats { seeds, .. } => {
+            let motions = motion_periods(inputs)?;
+            let (rate, period) = evaluation_rate_at(motions, te, &inputs.solver);
+            shortest = Some(period);
+            let (record, branches, each) = match work {
+                Work::Probability {
+                    onsets,
+                    record_s,
+                    each_s,
+                    ..
+                } => {
+                    field("--onsets");
+                    (record_s, onsets, each_s)
+                }
+                Work::RollStats { record_s, .. } => (record_s, 0, 0.0),
+                _ => (0.0, 0, 0.0),
+            };
+            field("--seeds");
+            field("--record");
+            runs = seeds * (1 + branches);
+            simulated = seeds as f64 * (startup_s(te) + record + branches as f64 * each);
+            evaluations = rate * simulated;
+            integrals += STABILITY_INTEGRALS + evaluations * sea_factor(inputs);
+            if strip {
+                solves += sea_frequencies(inputs) as f64 * STRIP_SOLVES_PER_FREQUENCY;
+            }
+            for f in ["sea_state.component_count", "solver.rtol", "solver.atol"] {
+                field(f);
             }
         }
         Work::Frequencies {

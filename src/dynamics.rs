@@ -23,6 +23,9 @@
 use crate::hydrodynamics::{Coefficients, Stiffness};
 use crate::integrate::System;
 use crate::pressure::{pressure_loads, wave_loads, Pose, StillWater, WaveAt, Workspace};
+use crate::sea::excitation::SeaExcitation;
+use crate::sea::loads::{irregular_loads, IrregularWorkspace};
+use crate::sea::SeaInstant;
 use crate::ship::Ship;
 use crate::waves::RegularWave;
 use nalgebra::{Complex, Matrix2, Vector2};
@@ -155,6 +158,11 @@ pub struct Model<'a> {
     /// Which velocities the radiation terms act on ([`RadiationFrame::Advancing`] for every
     /// user-facing run).
     pub radiation_frame: RadiationFrame,
+    /// The irregular sea (instead of `wave`): pressure integral in the summed field,
+    /// diffraction summed over the components.
+    pub sea: Option<&'a SeaExcitation>,
+    sea_ws: IrregularWorkspace,
+    sea_now: SeaInstant,
     ixx: f64,
     surge_mass: f64,
     hp_inverse: Matrix2<f64>,
@@ -194,6 +202,9 @@ impl<'a> Model<'a> {
             heeling,
             plain_integral: false,
             radiation_frame: RadiationFrame::Advancing,
+            sea: None,
+            sea_ws: IrregularWorkspace::default(),
+            sea_now: SeaInstant::default(),
             ixx: m * ship.kxx * ship.kxx,
             surge_mass: m + hydro.a11,
             hp_inverse,
@@ -210,7 +221,18 @@ impl<'a> Model<'a> {
             heel: y[PHI],
             trim: y[THETA],
         };
+        let sea = self.sea;
+        if let Some(sea) = sea {
+            sea.sea.at_into(t, y[X], &mut self.sea_now);
+        }
         let l = match &self.wave {
+            _ if sea.is_some() => irregular_loads(
+                &self.ship.body,
+                &pose,
+                &self.sea_now,
+                self.rho_g,
+                &mut self.sea_ws,
+            ),
             Some(w) if self.plain_integral => pressure_loads(
                 &self.ship.body,
                 &pose,
@@ -266,6 +288,7 @@ impl<'a> Model<'a> {
         };
         let zero = Complex::new(0.0, 0.0);
         let diffraction = match &self.wave {
+            _ if sea.is_some() => sea.map_or([0.0; 3], |s| s.diffraction_at(&self.sea_now)),
             Some(w) if h.f1_diff != zero || h.f3_diff != zero || h.f5_diff != zero => {
                 let amp = w.amplitude * w.ramp(t);
                 let (s, c) = w.phase(y[X], 0.0, t).sin_cos();

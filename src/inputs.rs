@@ -25,6 +25,19 @@ pub enum MomentShape {
     Pulse,
 }
 
+/// How the time domain models the radiation forces.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Radiation {
+    /// Added mass and damping at one frequency (the encounter frequency of the wave, of the
+    /// sea's peak; in still water the natural roll frequency).
+    #[default]
+    Constant,
+    /// The Cummins form: A∞ and a fitted state-space model of the retardation function
+    /// (`sea::radiation_memory`), its states appended to the equations of motion.
+    Memory,
+}
+
 /// When the moment switches on, after the start-up.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Onset {
@@ -72,8 +85,12 @@ pub struct Inputs {
     pub hydrodynamics: Hydrodynamics,
     /// Roll damping: linear α (1/s) and quadratic β (1/rad).
     pub roll_damping: (f64, f64),
-    /// The regular wave, without the start-up ramp; `None` is still water.
+    /// The regular wave, without the start-up ramp; `None` is still water (or the sea).
     pub wave: Option<RegularWave>,
+    /// The irregular sea, without the start-up ramp (never together with `wave`).
+    pub sea: Option<crate::sea_state::SeaInput>,
+    /// Constant radiation coefficients or the radiation memory.
+    pub radiation: Radiation,
     /// Ship speed (m/s).
     pub speed: f64,
     /// The heeling moment.
@@ -89,6 +106,7 @@ pub struct Inputs {
 impl Inputs {
     /// The wave, or an error for a command that needs one (`what` names it in the message).
     pub fn require_wave(&self, what: &str) -> Result<&RegularWave> {
+        self.refuse_sea(what)?;
         self.wave.as_ref().ok_or_else(|| {
             Error::field(
                 "wave",
@@ -96,6 +114,19 @@ impl Inputs {
                 format!("{what} needs a wave: give wave.omega_rad_s and its height or steepness"),
             )
         })
+    }
+
+    /// An error for a command that runs in a regular wave or still water only, when the
+    /// scenario gives a `sea_state` (`what` names the command).
+    pub fn refuse_sea(&self, what: &str) -> Result<()> {
+        match self.sea {
+            Some(_) => Err(Error::field(
+                "sea_state",
+                "{…}",
+                format!("{what} runs in a regular wave or still water; in an irregular sea use simulate, probability or roll-stats"),
+            )),
+            None => Ok(()),
+        }
     }
 
     /// The lever specification, or an error when the scenario gives neither a lever nor a
@@ -108,8 +139,10 @@ impl Inputs {
 
     /// Heading of the frequency-domain commands (rad): the wave's, head sea without one.
     pub fn heading(&self) -> f64 {
-        self.wave
-            .as_ref()
-            .map_or(180f64.to_radians(), |w| w.heading)
+        match (&self.wave, &self.sea) {
+            (Some(w), _) => w.heading,
+            (None, Some(s)) => s.sea.heading,
+            _ => 180f64.to_radians(),
+        }
     }
 }

@@ -49,6 +49,7 @@ pub mod resolve;
 pub mod scenario;
 pub mod schema;
 pub mod sea;
+pub mod sea_state;
 pub mod setup;
 pub mod ship;
 pub mod simulation;

@@ -88,6 +88,9 @@ pub struct Series {
     pub pitch_rate_deg_s: Vec<f64>,
     /// Heeling lever applied (m): moment/(Δ g).
     pub heeling_lever_m: Vec<f64>,
+    /// Wave elevation at G (m, positive up): of the regular wave or the irregular sea; 0 in
+    /// still water. Filled by `simulate` (empty in series other commands build).
+    pub wave_elevation_at_g_m: Vec<f64>,
 }
 
 impl Series {
@@ -218,6 +221,9 @@ pub struct SimulationOut {
     pub gm_m: f64,
     /// Encounter frequency (rad/s; 0 in still water).
     pub encounter_frequency_rad_s: f64,
+    /// The irregular sea the run met (null for a regular wave or still water).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sea_state: Option<SeaStateOut>,
     /// Wave length (m), height (m).
     pub wave_length_m: Option<f64>,
     /// Wave height crest to trough (m).
@@ -238,6 +244,52 @@ pub struct SimulationOut {
     pub wave_profile: WaveProfile,
     /// What was assumed or left out.
     pub notes: Vec<String>,
+}
+
+/// The irregular sea as it was discretised.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SeaStateOut {
+    /// Number of components.
+    pub components: usize,
+    /// Significant wave height of the discretised sea, 4√m0 (m).
+    pub hs_m: f64,
+    /// Peak period of the spectrum (s); null for explicit components.
+    pub tp_s: Option<f64>,
+    /// Mean zero-upcrossing period of the spectrum (s); null for explicit components.
+    pub tz_s: Option<f64>,
+    /// Band the components cover (rad/s).
+    pub band_rad_s: (f64, f64),
+    /// Fraction of the spectrum's m0 inside the band.
+    pub captured_fraction: f64,
+    /// Effective number of components (Σa²)²/Σa⁴.
+    pub effective_components: f64,
+    /// Seed of the phases; null for explicit components.
+    pub seed: Option<u64>,
+    /// Heading (deg): 180 head sea, 0 following sea.
+    pub heading_deg: f64,
+    /// Encounter frequency of the peak (rad/s), where the constant radiation
+    /// coefficients are taken.
+    pub peak_encounter_frequency_rad_s: f64,
+}
+
+impl SeaStateOut {
+    /// The summary of a resolved sea, met at `omega_e` (rad/s).
+    pub fn of(sea: &crate::sea_state::SeaInput, omega_e: f64) -> SeaStateOut {
+        let c = &sea.sea.components;
+        SeaStateOut {
+            components: c.components.len(),
+            hs_m: c.hs(),
+            tp_s: sea.spectrum.map(|s| s.tp()),
+            tz_s: sea.spectrum.map(|s| s.zero_upcrossing_period()),
+            band_rad_s: c.band,
+            captured_fraction: c.captured_fraction,
+            effective_components: c.effective_count(),
+            seed: c.seed,
+            heading_deg: sea.sea.heading.to_degrees(),
+            peak_encounter_frequency_rad_s: omega_e,
+        }
+    }
 }
 
 /// Output of `sweep`.

@@ -41,6 +41,12 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
         hydrodynamics: Hydrodynamics::parse(&scenario.hydrodynamics)?,
         roll_damping: scenario.damping_of(&ship.hull),
         wave: scenario.wave.as_ref().map(|w| regular_wave(w, g)),
+        sea: scenario
+            .sea_state
+            .as_ref()
+            .map(|s| s.resolve(g))
+            .transpose()?,
+        radiation: scenario.radiation,
         speed: scenario.speed_m_s,
         moment: Moment {
             lever,

@@ -8,7 +8,8 @@
 //! [`MeshDensity`] names, the built-in hulls of the schema), `inputs` (the [`MomentShape`]
 //! names), `error`.
 
-pub use crate::inputs::MomentShape;
+pub use crate::inputs::{MomentShape, Radiation};
+pub use crate::sea_state::SeaState;
 
 use crate::hull::MeshDensity;
 use crate::schema;
@@ -38,6 +39,12 @@ pub struct Scenario {
     /// Regular wave; `None` is still water.
     #[serde(deserialize_with = "objects::wave")]
     pub wave: Option<Wave>,
+    /// Irregular sea (`sea_state`); `None`: the regular `wave`, or still water.
+    #[serde(
+        deserialize_with = "objects::sea_state",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub sea_state: Option<SeaState>,
     /// Ship speed (m/s).
     pub speed_m_s: f64,
     /// The heeling moment.
@@ -45,6 +52,8 @@ pub struct Scenario {
     pub heeling: HeelingSpec,
     /// `strip`, `none`, or a path to WAMIT-format results.
     pub hydrodynamics: String,
+    /// Radiation forces: constant coefficients or the Cummins memory.
+    pub radiation: Radiation,
     /// Simulated time after the moment's onset (s).
     pub duration_s: f64,
     /// Heel at the start (deg): a roll-decay test when the lever is 0.
@@ -83,6 +92,19 @@ mod objects {
         }
         Option::<W>::deserialize(d).map(|w| w.map(|w| w.0))
     }
+
+    /// `sea_state`: null (no irregular sea) or an object.
+    pub fn sea_state<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> std::result::Result<Option<SeaState>, D::Error> {
+        struct S(SeaState);
+        impl<'de> Deserialize<'de> for S {
+            fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<S, D::Error> {
+                crate::input::object(d, "`sea_state`").map(S)
+            }
+        }
+        Option::<S>::deserialize(d).map(|s| s.map(|s| s.0))
+    }
 }
 
 impl Default for Scenario {
@@ -94,9 +116,11 @@ impl Default for Scenario {
             water: Water::default(),
             damping: Damping::default(),
             wave: None,
+            sea_state: None,
             speed_m_s: 0.0,
             heeling: HeelingSpec::default(),
             hydrodynamics: "strip".into(),
+            radiation: Radiation::Constant,
             duration_s: 150.0,
             initial_heel_deg: 0.0,
             solver: Solver::default(),
@@ -340,12 +364,17 @@ impl Scenario {
     pub fn schema() -> Vec<schema::Field> {
         let scenario = serde_json::to_value(Scenario::default()).unwrap_or_default();
         let wave = serde_json::to_value(Wave::default()).unwrap_or_default();
+        let sea = serde_json::to_value(SeaState::default()).unwrap_or_default();
         schema::FIELDS
             .iter()
             .map(|spec| {
-                let default = match spec.path.strip_prefix("wave.") {
-                    Some(rest) => value_at(&wave, rest),
-                    None => value_at(&scenario, spec.path),
+                let default = match (
+                    spec.path.strip_prefix("wave."),
+                    spec.path.strip_prefix("sea_state."),
+                ) {
+                    (Some(rest), _) => value_at(&wave, rest),
+                    (_, Some(rest)) => value_at(&sea, rest),
+                    _ => value_at(&scenario, spec.path),
                 };
                 let choices = if spec.path == schema::HULL.path {
                     crate::hull::builtin_names().to_vec()
@@ -382,6 +411,16 @@ impl Scenario {
         }
         if let Some(w) = &self.wave {
             w.validate(self.water.gravity_m_s2)?;
+        }
+        if let Some(sea) = &self.sea_state {
+            if self.wave.is_some() {
+                return Err(Error::field(
+                    "sea_state",
+                    "{…}",
+                    "give either a regular `wave` or an irregular `sea_state`, not both",
+                ));
+            }
+            sea.validate()?;
         }
         schema::SPEED.check(self.speed_m_s)?;
         self.heeling.validate()?;
@@ -420,7 +459,8 @@ mod schema_tests {
             r#"{"loading":{"displacement_t":8635,"draft_m":6.2,"kg_m":7.5,"lcg_m":70,"kxx_m":6.9,"kyy_m":36.8},
                 "damping":{"alpha_per_s":0.01,"beta_per_rad":0.1},
                 "wave":{"omega_rad_s":0.6,"height_m":2,"steepness":0.02,"heading_deg":0},
-                "heeling":{"lever_m":0.5,"target_dynamic_angle_deg":30,"phase_at_g_deg":180}}"#,
+                "heeling":{"lever_m":0.5,"target_dynamic_angle_deg":30,"phase_at_g_deg":180},
+                "sea_state":{"tz_s":8,"omega_min_rad_s":0.3,"omega_max_rad_s":2,"components":[{"amplitude_m":1,"omega_rad_s":0.5}]}}"#,
         )
         .unwrap()
     }

@@ -24,6 +24,9 @@ pub enum Kind {
     Choice,
     /// A group of fields that may be absent as a whole (`wave`: still water without it).
     Object,
+    /// A list of objects (`sea_state.components`); its entries' fields are in the
+    /// description.
+    List,
 }
 
 /// One end of a number's range.
@@ -266,6 +269,156 @@ pub const HEADING: FieldSpec = number(
     false,
     "180 head sea or 0 following sea (the model restrains sway and yaw: no other heading)",
 );
+/// `sea_state`.
+pub const SEA_STATE: FieldSpec = other(
+    "sea_state",
+    Kind::Object,
+    true,
+    &[],
+    "a long-crested irregular head or following sea (instead of `wave`); absent or null: the regular wave, or still water",
+);
+/// `sea_state.spectrum`.
+pub const SEA_SPECTRUM: FieldSpec = other(
+    "sea_state.spectrum",
+    Kind::Choice,
+    false,
+    &["jonswap", "ittc", "components"],
+    "jonswap (γ, σa, σb), ittc (Bretschneider, two-parameter Pierson–Moskowitz), or the explicit sea_state.components",
+);
+/// `sea_state.hs_m`.
+pub const HS: FieldSpec = number(
+    "sea_state.hs_m",
+    "m",
+    Bound::beyond(0.0),
+    Bound::at(30.0),
+    false,
+    "significant wave height Hs = 4√m0 of the spectrum (the discretised sea has exactly this Hs)",
+);
+/// `sea_state.tp_s`.
+pub const TP: FieldSpec = number(
+    "sea_state.tp_s",
+    "s",
+    Bound::at(1.0),
+    Bound::at(40.0),
+    true,
+    "peak period Tp; wins over sea_state.tz_s",
+);
+/// `sea_state.tz_s`.
+pub const TZ: FieldSpec = number(
+    "sea_state.tz_s",
+    "s",
+    Bound::at(1.0),
+    Bound::at(30.0),
+    true,
+    "mean zero-upcrossing period Tz when sea_state.tp_s is null (Tp from the spectrum's exact moment ratio)",
+);
+/// `sea_state.gamma`.
+pub const GAMMA: FieldSpec = number(
+    "sea_state.gamma",
+    "",
+    Bound::at(1.0),
+    Bound::at(20.0),
+    false,
+    "JONSWAP peak enhancement γ (1: Pierson–Moskowitz; 3.3 the JONSWAP mean)",
+);
+/// `sea_state.sigma_a`.
+pub const SIGMA_A: FieldSpec = number(
+    "sea_state.sigma_a",
+    "",
+    Bound::at(0.01),
+    Bound::at(0.5),
+    false,
+    "JONSWAP spectral width below the peak σa (0.07 in JONSWAP)",
+);
+/// `sea_state.sigma_b`.
+pub const SIGMA_B: FieldSpec = number(
+    "sea_state.sigma_b",
+    "",
+    Bound::at(0.01),
+    Bound::at(0.5),
+    false,
+    "JONSWAP spectral width above the peak σb (0.09 in JONSWAP)",
+);
+/// `sea_state.components`.
+pub const SEA_COMPONENTS: FieldSpec = other(
+    "sea_state.components",
+    Kind::List,
+    false,
+    &[],
+    "explicit components for spectrum `components`: a list of {amplitude_m (m, 0 to 50), omega_rad_s (rad/s, above 0, at most 10), phase_deg (deg, default 0)}, each ζ = a cos(k X cos μ − ω t + ε)",
+);
+/// An explicit component's `amplitude_m` (checked for each entry of `sea_state.components`).
+pub const SEA_AMPLITUDE: FieldSpec = number(
+    "sea_state.components[].amplitude_m",
+    "m",
+    Bound::at(0.0),
+    Bound::at(50.0),
+    false,
+    "amplitude of an explicit component",
+);
+/// An explicit component's `omega_rad_s`.
+pub const SEA_OMEGA: FieldSpec = number(
+    "sea_state.components[].omega_rad_s",
+    "rad/s",
+    Bound::beyond(0.0),
+    Bound::at(10.0),
+    false,
+    "frequency of an explicit component",
+);
+/// An explicit component's `phase_deg`.
+pub const SEA_PHASE: FieldSpec = number(
+    "sea_state.components[].phase_deg",
+    "deg",
+    Bound::at(-360.0),
+    Bound::at(360.0),
+    false,
+    "phase of an explicit component",
+);
+/// `sea_state.component_count`.
+pub const COMPONENT_COUNT: FieldSpec = number(
+    "sea_state.component_count",
+    "",
+    Bound::at(1.0),
+    Bound::at(2000.0),
+    false,
+    "number of components of the spectrum's discretisation (octaves of wave number, evenly spaced in each: the record does not repeat; docs/model.md)",
+);
+/// `sea_state.omega_min_rad_s`.
+pub const OMEGA_MIN: FieldSpec = number(
+    "sea_state.omega_min_rad_s",
+    "rad/s",
+    Bound::beyond(0.0),
+    Bound::at(10.0),
+    true,
+    "lowest frequency of the discretised band; null: the spectrum's 0.1 % energy point",
+);
+/// `sea_state.omega_max_rad_s`.
+pub const OMEGA_MAX: FieldSpec = number(
+    "sea_state.omega_max_rad_s",
+    "rad/s",
+    Bound::beyond(0.0),
+    Bound::at(10.0),
+    true,
+    "highest frequency of the discretised band; null: the spectrum's 99 % energy point",
+);
+/// `sea_state.seed`.
+pub const SEED: FieldSpec = number(
+    "sea_state.seed",
+    "",
+    Bound::at(0.0),
+    Bound::at(9007199254740991.0),
+    false,
+    "seed of the random phases (ChaCha8: the same seed gives the same sea natively and in the page)",
+);
+/// `sea_state.heading_deg`.
+pub const SEA_HEADING: FieldSpec = number(
+    "sea_state.heading_deg",
+    "deg",
+    Bound::at(-360.0),
+    Bound::at(360.0),
+    false,
+    "180 head sea or 0 following sea (long-crested; the model restrains sway and yaw)",
+);
 /// `speed_m_s`.
 pub const SPEED: FieldSpec = number(
     "speed_m_s",
@@ -336,6 +489,14 @@ pub const HYDRODYNAMICS: FieldSpec = other(
     &["strip", "none"],
     "radiation and diffraction: strip (strip theory from the hull), none, or a path to WAMIT-format results (command line)",
 );
+/// `radiation`.
+pub const RADIATION: FieldSpec = other(
+    "radiation",
+    Kind::Choice,
+    false,
+    &["constant", "memory"],
+    "radiation forces: constant (added mass and damping at one encounter frequency) or memory (Cummins: A∞ and a fitted state-space model of the retardation function)",
+);
 /// `duration_s`.
 pub const DURATION: FieldSpec = number(
     "duration_s",
@@ -392,6 +553,20 @@ pub const FIELDS: &[FieldSpec] = &[
     HEIGHT,
     STEEPNESS,
     HEADING,
+    SEA_STATE,
+    SEA_SPECTRUM,
+    HS,
+    TP,
+    TZ,
+    GAMMA,
+    SIGMA_A,
+    SIGMA_B,
+    SEA_COMPONENTS,
+    COMPONENT_COUNT,
+    OMEGA_MIN,
+    OMEGA_MAX,
+    SEED,
+    SEA_HEADING,
     SPEED,
     LEVER,
     TARGET_ANGLE,
@@ -400,6 +575,7 @@ pub const FIELDS: &[FieldSpec] = &[
     PULSE,
     PHASE_AT_G,
     HYDRODYNAMICS,
+    RADIATION,
     DURATION,
     INITIAL_HEEL,
     RTOL,

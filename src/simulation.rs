@@ -81,8 +81,11 @@ pub struct Case {
     pub stability: Stability,
     /// The heeling lever and its still-water angles.
     pub heeling: Heeling,
-    /// The wave, ramp included (None: still water).
+    /// The wave, ramp included (None: still water, or the irregular sea).
     pub wave: Option<RegularWave>,
+    /// The irregular sea, ramp included, with each component's diffraction force (never
+    /// together with `wave`).
+    pub sea: Option<crate::sea::excitation::SeaExcitation>,
     /// Speed (m/s).
     pub speed: f64,
     /// Roll damping (α 1/s, β 1/rad).
@@ -143,7 +146,11 @@ impl Case {
         let heeling = hydrostatics::heeling(&ship, &stability, inputs.lever()?)?;
         let g = ship.g;
         let speed = inputs.speed;
-        let (wave, omega_e) = match &inputs.wave {
+        // An irregular sea starts up and takes its constant coefficients as the regular wave
+        // standing for it (`SeaInput::representative_wave`: the peak).
+        let representative = inputs.sea.as_ref().map(|s| s.representative_wave(g));
+        let coefficient_wave = inputs.wave.or(representative);
+        let (wave, omega_e) = match &coefficient_wave {
             None => (None, 0.0),
             Some(base) => {
                 let we = base.encounter_frequency(speed);
@@ -154,9 +161,47 @@ impl Case {
                 (Some(base.with_ramp(0.0, RAMP_PERIODS * te)), we)
             }
         };
-        let (hydro, restoring) =
-            setup.time_domain(&ship, &inputs.hydrodynamics, inputs.wave.as_ref(), speed)?;
-        if inputs.hydrodynamics == Hydrodynamics::None && wave.is_some() {
+        let (mut hydro, restoring) = setup.time_domain(
+            &ship,
+            &inputs.hydrodynamics,
+            coefficient_wave.as_ref(),
+            speed,
+        )?;
+        let (wave, sea) = match (&inputs.sea, wave) {
+            (Some(s), Some(w)) => {
+                let ramped = s.sea.clone().with_ramp(w.ramp_start, w.ramp_duration);
+                let source = crate::hydro_source::Source::new(&ship, &inputs.hydrodynamics)?;
+                let heading = s.sea.heading;
+                let at = source
+                    .as_ref()
+                    .map(|src| move |w: f64| src.at(w, speed, heading));
+                let at_dyn = at.as_ref().map(|f| f as &dyn Fn(f64) -> Result<_>);
+                let (excitation, evaluated) =
+                    crate::sea::excitation::SeaExcitation::new(ramped, at_dyn)?;
+                let c = &s.sea.components;
+                notes.push(format!(
+                    "irregular sea: {} components over {:.3}–{:.3} rad/s, Hs {:.3} m ({} energy captured in the band), seed {}; constant radiation coefficients at the encounter frequency of {:.4} rad/s; diffraction of each component at its own frequency{}",
+                    c.components.len(),
+                    c.band.0,
+                    c.band.1,
+                    c.hs(),
+                    format_args!("{:.1} %", 100.0 * c.captured_fraction),
+                    c.seed.map_or("none (explicit components)".to_string(), |s| s.to_string()),
+                    s.representative_omega,
+                    if evaluated > 0 && evaluated < c.components.len() {
+                        format!(" (interpolated between {evaluated} frequencies)")
+                    } else {
+                        String::new()
+                    }
+                ));
+                // The components' own diffraction replaces the representative wave's.
+                let zero = nalgebra::Complex::new(0.0, 0.0);
+                (hydro.f1_diff, hydro.f3_diff, hydro.f5_diff) = (zero, zero, zero);
+                (None, Some(excitation))
+            }
+            (_, w) => (w, None),
+        };
+        if inputs.hydrodynamics == Hydrodynamics::None && omega_e > 0.0 {
             notes.push("hydrodynamics none: no radiation damping or added mass, no diffraction; heave and pitch start-up transients are kept small by the ramp but do not decay".into());
         }
         let gm = stability.gm;
@@ -166,16 +211,17 @@ impl Case {
             )));
         }
         let roll_period = 2.0 * PI * ship.kxx / (g * gm).sqrt();
-        let t_settle = match wave {
-            Some(_) => (RAMP_PERIODS + SETTLE_PERIODS) * 2.0 * PI / omega_e,
-            None => STILL_WATER_LEAD_S,
+        let t_settle = if omega_e > 0.0 {
+            (RAMP_PERIODS + SETTLE_PERIODS) * 2.0 * PI / omega_e
+        } else {
+            STILL_WATER_LEAD_S
         };
         inputs.solver.validate().map_err(Error::from)?;
         // Each integration's step allowance from the work budget's estimate (a run the
         // estimate misjudged stops with a clear error instead of running on).
         let mut options = inputs.solver.clone();
         let table = hydrostatics::table_at(&ship, &stability.upright);
-        let te = wave.map(|_| 2.0 * PI / omega_e);
+        let te = (omega_e > 0.0).then(|| 2.0 * PI / omega_e);
         let longest_call = t_settle + 1.25 * te.unwrap_or(0.0) + inputs.duration;
         options.max_steps = step_allowance(periods_of(&ship, &table), te, &options, longest_call);
         let up = stability.upright;
@@ -194,6 +240,7 @@ impl Case {
             stability,
             heeling,
             wave,
+            sea,
             speed,
             damping: inputs.roll_damping,
             hydro,
@@ -234,7 +281,48 @@ impl Case {
         );
         m.plain_integral = self.plain_integral;
         m.radiation_frame = self.radiation_frame;
+        m.sea = self.sea.as_ref();
         m
+    }
+
+    /// Whether the case runs in waves (a regular wave or an irregular sea).
+    pub fn in_waves(&self) -> bool {
+        self.wave.is_some() || self.sea.is_some()
+    }
+
+    /// The encounter period (s) of the wave, or of the sea's representative wave (its
+    /// peak); `None` in still water.
+    pub fn encounter_period(&self) -> Option<f64> {
+        self.in_waves().then(|| 2.0 * PI / self.omega_e)
+    }
+
+    /// The regular wave whose phase the onset rules read: the wave, or the one component
+    /// of a sea of one explicit component (with its phase offset, rad); `None` in still
+    /// water and in an irregular sea of more components (the onset is then the end of the
+    /// start-up, or random: `analysis::dynamic_probability`).
+    pub fn phase_wave(&self) -> Option<(RegularWave, f64)> {
+        if let Some(w) = self.wave {
+            return Some((w, 0.0));
+        }
+        let sea = &self.sea.as_ref()?.sea;
+        match sea.components.components.as_slice() {
+            [c] => Some((
+                RegularWave::new(2.0 * c.amplitude, c.omega, sea.heading, self.ship.g)
+                    .with_ramp(sea.ramp_start, sea.ramp_duration),
+                c.phase,
+            )),
+            _ => None,
+        }
+    }
+
+    /// Wave elevation (m, positive up) at G at time t (s) and state y: the wave's or the
+    /// sea's; 0 in still water.
+    pub fn elevation_at_g(&self, t: f64, y: &[f64; N]) -> f64 {
+        match (&self.wave, &self.sea) {
+            (Some(w), _) => w.elevation(y[X], 0.0, t),
+            (None, Some(s)) => s.sea.elevation_naive(y[X], t),
+            _ => 0.0,
+        }
     }
 
     /// The schedule for an onset at `t_on` (s).
@@ -258,7 +346,7 @@ impl Case {
     /// Wave phase (rad) at the hull point x (m) at time t and state y.
     pub fn phase_at(&self, wave: &RegularWave, x_hull: f64, t: f64, y: &[f64; N]) -> f64 {
         let x_earth = y[X] + (x_hull - self.ship.lcg) * y[THETA].cos();
-        wave.phase(x_earth, 0.0, t)
+        wave.phase(x_earth, 0.0, t) + self.phase_wave().map_or(0.0, |p| p.1)
     }
 }
 
@@ -285,12 +373,22 @@ pub struct Bounds {
 impl Case {
     /// The bounds of a run of this case ([`Bounds`]).
     pub fn bounds(&self) -> Bounds {
-        let (h, lambda) = match &self.wave {
-            Some(w) => (
+        let (h, lambda) = match (&self.wave, &self.sea) {
+            (Some(w), _) => (
                 2.0 * w.amplitude,
                 crate::waves::wavelength(w.omega, self.ship.g),
             ),
-            None => (0.0, 0.0),
+            // A sea: its crest bound Σa (at most Hs, the usual design height's half of
+            // 2 Hs), the longest component's length.
+            (None, Some(s)) => {
+                let c = &s.sea.components;
+                let sum: f64 = c.components.iter().map(|c| c.amplitude).sum();
+                (
+                    2.0 * sum.min(c.hs()),
+                    crate::waves::wavelength(c.band.0, self.ship.g),
+                )
+            }
+            _ => (0.0, 0.0),
         };
         Bounds {
             heave_m: self.ship.hull.height_m() + h,
@@ -370,7 +468,7 @@ impl Case {
 
     /// What to try after a divergence, in the user's fields.
     fn divergence_hint(&self) -> String {
-        if self.wave.is_some() && self.omega_e < 0.1 {
+        if self.in_waves() && self.omega_e < 0.1 {
             format!(
                 "the encounter frequency {} rad/s is low (the time domain stops at 0.02 rad/s; the forward-speed radiation terms grow as 1/ω_e²): try another speed_m_s or wave.omega_rad_s",
                 crate::error::shown_number(self.omega_e)
@@ -393,7 +491,9 @@ pub const SETTLE_GROWTH: f64 = 1.5;
 /// their growth. A growing motion means an unstable start-up: its onset would be read off a
 /// run that is running away. An error naming the motion, both ranges and the times.
 pub fn check_settled(case: &Case, settled: &Settled) -> Result<()> {
-    let Some(w) = case.wave else {
+    // An irregular sea of many components has no steady range to judge; its run is held to
+    // the case's bounds only.
+    let Some((w, _)) = case.phase_wave() else {
         return Ok(());
     };
     let te = 2.0 * PI / case.omega_e;
@@ -454,11 +554,17 @@ impl Settled {
 /// Run the start-up without a moment, from 0 to the end of the onset window (one encounter
 /// period and a bit after `t_settle`; in still water, to `t_settle`).
 pub fn settle(case: &Case) -> Result<Settled> {
-    let mut model = case.model(HeelingSchedule::none());
-    let t_end = match case.wave {
-        Some(_) => case.t_settle + 1.25 * 2.0 * PI / case.omega_e,
+    let t_end = match case.encounter_period() {
+        Some(te) => case.t_settle + 1.25 * te,
         None => case.t_settle,
     };
+    settle_until(case, t_end)
+}
+
+/// [`settle`] to `t_end` (s): the start-up and, without a moment, as much of the record as
+/// the onsets branching from it need (`analysis::dynamic_probability`).
+pub fn settle_until(case: &Case, t_end: f64) -> Result<Settled> {
+    let mut model = case.model(HeelingSchedule::none());
     let mut dense = DenseOutput::new();
     let mut blown = None;
     let out = integrate(&mut model, 0.0, case.y0, t_end, &[], &case.options, |s| {
@@ -540,7 +646,7 @@ pub fn onset_time(case: &Case, settled: &Settled, c: f64) -> Result<f64> {
 /// Onset time (s): the first time at or after `t_settle` at which the wave phase at hull x
 /// = `x_hull` (m) equals `phase` (rad) modulo 2π (0: a crest there, π: a trough there).
 pub fn onset_time_at_phase(case: &Case, settled: &Settled, x_hull: f64, phase: f64) -> Result<f64> {
-    let Some(wave) = case.wave else {
+    let Some((wave, _)) = case.phase_wave() else {
         return Ok(case.t_settle);
     };
     let x = x_hull;
@@ -815,14 +921,16 @@ pub fn startup_samples(settled: &Settled, t_on: f64) -> Result<Vec<(f64, [f64; N
 /// Wave elevation (m) along the hull at time t and state y: (hull x, ζ) at `n` points from
 /// the AP to the FP.
 pub fn wave_profile(case: &Case, t: f64, y: &[f64; N], n: usize) -> Vec<(f64, f64)> {
-    let Some(w) = case.wave else {
+    if !case.in_waves() {
         return Vec::new();
-    };
+    }
     (0..n)
         .map(|i| {
             let x = case.crest_x(i as f64 / (n - 1) as f64);
             let xe = y[X] + (x - case.ship.lcg) * y[THETA].cos();
-            (x, w.elevation(xe, 0.0, t))
+            let mut at = *y;
+            at[X] = xe;
+            (x, case.elevation_at_g(t, &at))
         })
         .collect()
 }

@@ -8,6 +8,8 @@
 //!   elevation and stretched pressure at points, the fast evaluation by Horner's scheme on
 //!   runs of evenly spaced wave numbers, and a [`crate::pressure::FreeSurface`] for the
 //!   pressure integral;
+//! - [`excitation`]: the sea as the time-domain model meets it: ramp, and the linear
+//!   diffraction force of each component at its own encounter frequency;
 //! - [`loads`]: the pressure integral in the irregular sea arranged for speed (batched);
 //! - [`radiation_memory`]: the Cummins form of the radiation forces: A∞ (Ogilvie), the
 //!   retardation function K(t) and a fitted stable, passive state-space model of the memory;
@@ -18,6 +20,7 @@
 //! generalise), `pressure` (the free-surface trait), `hydrodynamics` (coefficient types),
 //! nalgebra, rand/rand_chacha-style ChaCha8 from `rand`, statrs, levenberg-marquardt.
 
+pub mod excitation;
 pub mod irregular;
 pub mod loads;
 pub mod radiation_memory;
