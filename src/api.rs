@@ -14,8 +14,8 @@ pub use crate::outputs::{
     SpectrumOut, StatsOut, SweepOut, WaveProfile,
 };
 pub use crate::requests::{
-    GmWaveRequest, GzRequest, HeelLimits, OmegaRange, SimulateOptions, SweepRequest, GZ_LIMITS,
-    GZ_WAVE_LIMITS,
+    GmWaveRequest, GzRequest, HeelLimits, OmegaRange, ProbabilityRequest, RollStatsRequest,
+    SimulateOptions, SweepRequest, GZ_LIMITS, GZ_WAVE_LIMITS,
 };
 pub use crate::resolve::HullReader;
 
@@ -648,4 +648,163 @@ pub fn wave_integral_benchmark(
         trim: 0.01,
     };
     Ok((ship, pose, wave, 3.0))
+}
+
+/// `heelwave probability`: the dynamic angle in an irregular sea as a probability
+/// (`analysis::dynamic_probability`): the moment switched on at `request.onsets` instants of
+/// each of `request.seeds` realisations, each branching from the realisation's dense output.
+/// `progress(done, total)` after each onset.
+pub fn probability(
+    scenario: &Scenario,
+    request: &crate::requests::ProbabilityRequest,
+    read: HullReader,
+    progress: &mut dyn ProgressFn,
+) -> Result<crate::outputs::ProbabilityOut> {
+    use crate::analysis::dynamic_probability as dp;
+    request.check()?;
+    let inputs = crate::resolve::resolve(scenario, read)?;
+    require_sea(&inputs, "probability")?;
+    let case = case_of(scenario, &inputs, None)?;
+    let each = case.duration.min(case.roll_period);
+    let work = Work::Probability {
+        seeds: request.seeds,
+        onsets: request.onsets,
+        record_s: request.record_s,
+        each_s: each,
+    };
+    crate::budget::estimate("probability", &inputs, work)?.check()?;
+    let seeds = dp::seeds(&case, request.seeds)?;
+    let extra: Vec<f64> = request
+        .thresholds_deg
+        .iter()
+        .map(|d| d.to_radians())
+        .collect();
+    let thresholds = dp::thresholds(&case, request.downflooding_deg.map(f64::to_radians), &extra);
+    let plan = dp::OnsetPlan {
+        onsets: request.onsets,
+        record_s: request.record_s,
+        confidence: request.confidence,
+    };
+    let p = dp::probability(&case, &inputs, &seeds, plan, &thresholds, &mut |d, t| {
+        progress(d, t)
+    })?;
+    let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
+    Ok(crate::outputs::ProbabilityOut {
+        dynamic_angle_deg: p.samples.iter().map(|s| s.angle.to_degrees()).collect(),
+        t_moment_s: p.samples.iter().map(|s| s.t_on).collect(),
+        roll_at_onset_deg: p.samples.iter().map(|s| s.roll_on.to_degrees()).collect(),
+        seed: p.samples.iter().map(|s| s.seed).collect(),
+        capsized: p.samples.iter().map(|s| s.capsized).collect(),
+        no_peak: p.samples.iter().filter(|s| s.no_peak).count(),
+        exceedance: p
+            .exceedance
+            .iter()
+            .map(|(t, e)| crate::outputs::ExceedanceOut::of(&t.name, t.angle, e))
+            .collect(),
+        convergence: p
+            .convergence
+            .iter()
+            .map(|(t, c)| crate::outputs::ConvergenceOut {
+                name: t.name.clone(),
+                threshold_deg: t.angle.to_degrees(),
+                n: c.iter().map(|e| e.n).collect(),
+                probability: c.iter().map(|e| e.p).collect(),
+                lower: c.iter().map(|e| e.lower).collect(),
+                upper: c.iter().map(|e| e.upper).collect(),
+            })
+            .collect(),
+        histogram_edges_deg: deg(&p.histogram.0),
+        histogram_counts: p.histogram.1.clone(),
+        exceedance_curve_deg: p
+            .exceedance_curve
+            .iter()
+            .map(|e| e.0.to_degrees())
+            .collect(),
+        exceedance_curve_probability: p.exceedance_curve.iter().map(|e| e.1).collect(),
+        onsets: request.onsets,
+        seeds,
+        record_s: request.record_s,
+        slot_s: p.slot_s,
+        energy_balance_dynamic_angle_deg: case.heeling.dynamic_angle_deg,
+        lever_m: case.heeling.lever_m,
+        capsize_angle_deg: case.capsize_angle.to_degrees(),
+        natural_roll_period_s: case.roll_period,
+        settle_time_s: case.t_settle,
+        sea_state: sea_out(&inputs, &case),
+        hydrodynamics: case.hydro.method.clone(),
+        stats: p.stats.into(),
+        notes: case.notes.clone(),
+    })
+}
+
+/// `heelwave roll-stats`: roll maxima in an irregular sea without the moment, their
+/// Rayleigh and Weibull fits and the most probable largest roll in an hour
+/// (`analysis::dynamic_probability::roll_stats`). `progress(done, total)` after each seed.
+pub fn roll_stats(
+    scenario: &Scenario,
+    request: &crate::requests::RollStatsRequest,
+    read: HullReader,
+    progress: &mut dyn ProgressFn,
+) -> Result<crate::outputs::RollStatsOut> {
+    use crate::analysis::dynamic_probability as dp;
+    request.check()?;
+    let inputs = crate::resolve::resolve(scenario, read)?;
+    require_sea(&inputs, "roll-stats")?;
+    // No moment: the lever is zero whatever the scenario says.
+    let mut quiet = inputs.clone();
+    quiet.moment.lever = Some(crate::hydrostatics::LeverSpec::Lever(0.0));
+    let work = Work::RollStats {
+        seeds: request.seeds,
+        record_s: request.record_s,
+    };
+    crate::budget::estimate("roll-stats", &quiet, work)?.check()?;
+    let case = case_of(scenario, &quiet, None)?;
+    let seeds = dp::seeds(&case, request.seeds)?;
+    let r = dp::roll_stats(&case, &quiet, &seeds, request.record_s, &mut |d, t| {
+        progress(d, t)
+    })?;
+    let fit = |w: &crate::sea::statistics::Weibull, largest: f64| crate::outputs::MaximaFitOut {
+        shape: w.shape,
+        scale_deg: w.scale.to_degrees(),
+        largest_in_an_hour_deg: largest.to_degrees(),
+    };
+    Ok(crate::outputs::RollStatsOut {
+        maxima_deg: r.maxima.iter().map(|m| m.to_degrees()).collect(),
+        mean_roll_deg: r.mean_roll.to_degrees(),
+        std_roll_deg: r.std_roll.to_degrees(),
+        significant_roll_amplitude_deg: 2.0 * r.std_roll.to_degrees(),
+        tz_s: r.tz,
+        rayleigh: fit(&r.rayleigh, r.largest_in_an_hour.0),
+        weibull: fit(&r.weibull, r.largest_in_an_hour.1),
+        maxima_per_hour: r.maxima_per_hour,
+        largest_observed_deg: r.largest_observed.to_degrees(),
+        analysed_s: r.analysed_s,
+        seeds,
+        sea_state: sea_out(&quiet, &case),
+        natural_roll_period_s: case.roll_period,
+        hydrodynamics: case.hydro.method.clone(),
+        stats: r.stats.into(),
+        notes: case.notes.clone(),
+    })
+}
+
+/// An error unless the scenario gives an irregular sea (`what` names the command).
+fn require_sea(inputs: &Inputs, what: &str) -> Result<()> {
+    match inputs.sea {
+        Some(_) => Ok(()),
+        None => Err(Error::field(
+            "sea_state",
+            "null",
+            format!("{what} needs an irregular sea: give sea_state (spectrum, hs_m, tp_s, seed)"),
+        )),
+    }
+}
+
+/// The summary of the scenario's sea (`inputs.sea` is known to be there).
+fn sea_out(inputs: &Inputs, case: &Case) -> crate::outputs::SeaStateOut {
+    inputs
+        .sea
+        .as_ref()
+        .map(|s| crate::outputs::SeaStateOut::of(s, case.omega_e))
+        .unwrap_or_default()
 }

@@ -462,3 +462,168 @@ pub struct MathieuOut {
     /// Encounter frequency (rad/s).
     pub encounter_frequency_rad_s: f64,
 }
+
+/// One threshold's exceedance probability with its confidence interval.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ExceedanceOut {
+    /// What the threshold is: `30°`, `40°`, `deck edge`, `downflooding`, `vanishing`, or
+    /// the user's.
+    pub name: String,
+    /// Threshold (deg).
+    pub threshold_deg: f64,
+    /// Samples that exceeded it (capsizes included).
+    pub exceed: usize,
+    /// Samples.
+    pub n: usize,
+    /// Estimated probability k/n.
+    pub probability: f64,
+    /// Lower end of the Clopper–Pearson interval.
+    pub lower: f64,
+    /// Upper end.
+    pub upper: f64,
+    /// Confidence level of the interval.
+    pub confidence: f64,
+}
+
+impl ExceedanceOut {
+    pub(crate) fn of(name: &str, threshold: f64, e: &crate::sea::statistics::Exceedance) -> Self {
+        ExceedanceOut {
+            name: name.to_string(),
+            threshold_deg: threshold.to_degrees(),
+            exceed: e.exceed,
+            n: e.n,
+            probability: e.p,
+            lower: e.lower,
+            upper: e.upper,
+            confidence: e.confidence,
+        }
+    }
+}
+
+/// How one threshold's estimate converges with the number of samples.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ConvergenceOut {
+    /// The threshold's name.
+    pub name: String,
+    /// Threshold (deg).
+    pub threshold_deg: f64,
+    /// Number of samples (seed by seed, onset by onset).
+    pub n: Vec<usize>,
+    /// Estimate after n samples.
+    pub probability: Vec<f64>,
+    /// Lower end of its interval.
+    pub lower: Vec<f64>,
+    /// Upper end.
+    pub upper: Vec<f64>,
+}
+
+/// Output of `probability`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ProbabilityOut {
+    /// The dynamic angle of each onset in the moment's direction (deg); a capsize gives
+    /// the capsize angle (and `capsized`).
+    pub dynamic_angle_deg: Vec<f64>,
+    /// Onset times (s).
+    pub t_moment_s: Vec<f64>,
+    /// Roll at each onset (deg).
+    pub roll_at_onset_deg: Vec<f64>,
+    /// Seed of each onset's realisation.
+    pub seed: Vec<u64>,
+    /// Whether each branch capsized before its first peak.
+    pub capsized: Vec<bool>,
+    /// Branches that ended without a peak (their sample is the largest roll towards the
+    /// moment).
+    pub no_peak: usize,
+    /// Exceedance of each threshold, by angle.
+    pub exceedance: Vec<ExceedanceOut>,
+    /// Convergence of each threshold's estimate.
+    pub convergence: Vec<ConvergenceOut>,
+    /// Histogram of the dynamic angles of the branches that did not capsize: bin edges
+    /// (deg).
+    pub histogram_edges_deg: Vec<f64>,
+    /// Counts per bin.
+    pub histogram_counts: Vec<usize>,
+    /// Exceedance curve: angles (deg), sorted …
+    pub exceedance_curve_deg: Vec<f64>,
+    /// … and the probability of exceeding each (Weibull plotting position i/(n+1)).
+    pub exceedance_curve_probability: Vec<f64>,
+    /// Onsets per realisation.
+    pub onsets: usize,
+    /// Realisations' seeds.
+    pub seeds: Vec<u64>,
+    /// Length of each realisation after the start-up (s).
+    pub record_s: f64,
+    /// The record divided by the onsets: one onset is drawn in each slot (s).
+    pub slot_s: f64,
+    /// Still-water energy-balance dynamic angle of the lever (deg), for reference.
+    pub energy_balance_dynamic_angle_deg: Option<f64>,
+    /// Heeling lever (m).
+    pub lever_m: f64,
+    /// Capsize angle (deg).
+    pub capsize_angle_deg: f64,
+    /// Natural roll period (s).
+    pub natural_roll_period_s: f64,
+    /// End of the start-up (s).
+    pub settle_time_s: f64,
+    /// The sea.
+    pub sea_state: SeaStateOut,
+    /// Source of the radiation and diffraction terms.
+    pub hydrodynamics: String,
+    /// Integrator statistics.
+    pub stats: StatsOut,
+    /// What was assumed or left out.
+    pub notes: Vec<String>,
+}
+
+/// A fitted distribution of roll maxima.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MaximaFitOut {
+    /// Weibull shape k (2 for Rayleigh).
+    pub shape: f64,
+    /// Weibull scale λ (deg); Rayleigh σ = λ/√2.
+    pub scale_deg: f64,
+    /// Most probable largest |roll| in an hour (deg).
+    pub largest_in_an_hour_deg: f64,
+}
+
+/// Output of `roll-stats`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RollStatsOut {
+    /// Roll maxima about the mean, one a cycle on each side (deg), pooled.
+    pub maxima_deg: Vec<f64>,
+    /// Mean roll (deg).
+    pub mean_roll_deg: f64,
+    /// Standard deviation of roll (deg).
+    pub std_roll_deg: f64,
+    /// Significant roll amplitude 2σ (deg).
+    pub significant_roll_amplitude_deg: f64,
+    /// Zero up-crossing period of roll (s).
+    pub tz_s: f64,
+    /// Rayleigh fit (maximum likelihood).
+    pub rayleigh: MaximaFitOut,
+    /// Weibull fit (maximum likelihood).
+    pub weibull: MaximaFitOut,
+    /// Maxima in an hour, both sides: 2·3600/Tz.
+    pub maxima_per_hour: f64,
+    /// Largest |roll| observed (deg).
+    pub largest_observed_deg: f64,
+    /// Record analysed over all seeds (s).
+    pub analysed_s: f64,
+    /// Seeds.
+    pub seeds: Vec<u64>,
+    /// The sea.
+    pub sea_state: SeaStateOut,
+    /// Natural roll period (s).
+    pub natural_roll_period_s: f64,
+    /// Source of the radiation and diffraction terms.
+    pub hydrodynamics: String,
+    /// Integrator statistics.
+    pub stats: StatsOut,
+    /// What was assumed or left out.
+    pub notes: Vec<String>,
+}

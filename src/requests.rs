@@ -207,3 +207,114 @@ impl OmegaRange {
         Ok((0..=n).map(|i| self.from + i as f64 * self.step).collect())
     }
 }
+
+/// Options of `probability`: onsets, seeds, record, thresholds, confidence.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProbabilityRequest {
+    /// Onsets on each realisation (1 to 10 000).
+    pub onsets: usize,
+    /// Realisations: the scenario's `sea_state.seed` and the next ones (1 to 1000).
+    pub seeds: usize,
+    /// Length of each realisation after the start-up, over which the onsets are drawn (s).
+    pub record_s: f64,
+    /// Thresholds besides 30°, 40°, deck edge and vanishing angle (deg, 0 to 180).
+    pub thresholds_deg: Vec<f64>,
+    /// Downflooding angle (deg), a threshold when given.
+    pub downflooding_deg: Option<f64>,
+    /// Confidence level of the intervals (0.5 to 0.999).
+    pub confidence: f64,
+}
+
+impl Default for ProbabilityRequest {
+    fn default() -> Self {
+        ProbabilityRequest {
+            onsets: 50,
+            seeds: 2,
+            record_s: 600.0,
+            thresholds_deg: Vec::new(),
+            downflooding_deg: None,
+            confidence: 0.95,
+        }
+    }
+}
+
+/// The record length, seed count and confidence checks both statistics commands share.
+fn check_record_and_seeds(record_s: f64, seeds: usize) -> Result<()> {
+    if !(record_s.is_finite() && (10.0..=36_000.0).contains(&record_s)) {
+        return Err(Error::field(
+            "record_s",
+            record_s,
+            "must be between 10 and 36000 s",
+        ));
+    }
+    if !(1..=1000).contains(&seeds) {
+        return Err(Error::field("seeds", seeds, "must be between 1 and 1000"));
+    }
+    Ok(())
+}
+
+impl ProbabilityRequest {
+    /// Check the options (messages name the fields).
+    pub fn check(&self) -> Result<()> {
+        check_record_and_seeds(self.record_s, self.seeds)?;
+        if !(1..=crate::budget::MAX_ITEMS).contains(&self.onsets) {
+            return Err(Error::field(
+                "onsets",
+                self.onsets,
+                format!("must be between 1 and {}", crate::budget::MAX_ITEMS),
+            ));
+        }
+        if self.thresholds_deg.len() > 20 {
+            return Err(Error::field(
+                "thresholds_deg",
+                self.thresholds_deg.len(),
+                "at most 20 thresholds",
+            ));
+        }
+        for (name, v) in self
+            .thresholds_deg
+            .iter()
+            .map(|v| ("thresholds_deg", *v))
+            .chain(self.downflooding_deg.map(|v| ("downflooding_deg", v)))
+        {
+            if !(v.is_finite() && v > 0.0 && v <= 180.0) {
+                return Err(Error::field(name, v, "must be above 0 and at most 180 deg"));
+            }
+        }
+        if !(self.confidence.is_finite() && (0.5..=0.999).contains(&self.confidence)) {
+            return Err(Error::field(
+                "confidence",
+                self.confidence,
+                "must be between 0.5 and 0.999",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Options of `roll-stats`: seeds and record.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RollStatsRequest {
+    /// Realisations: the scenario's `sea_state.seed` and the next ones (1 to 1000).
+    pub seeds: usize,
+    /// Length of each realisation after the start-up (s).
+    pub record_s: f64,
+}
+
+impl Default for RollStatsRequest {
+    fn default() -> Self {
+        RollStatsRequest {
+            seeds: 1,
+            record_s: 900.0,
+        }
+    }
+}
+
+impl RollStatsRequest {
+    /// Check the options (messages name the fields).
+    pub fn check(&self) -> Result<()> {
+        check_record_and_seeds(self.record_s, self.seeds)
+    }
+}

@@ -169,6 +169,43 @@ pub fn sweep(
     })?)
 }
 
+/// `probability(scenario, options, onProgress)`: in the scenario's irregular sea, the
+/// dynamic angle of the moment switched on at random instants and the probability of
+/// exceeding each threshold (`api::probability`); options `{onsets, seeds, record_s,
+/// thresholds_deg, downflooding_deg, confidence}`; `onProgress(done, total)` after each
+/// onset when given.
+#[wasm_bindgen]
+pub fn probability(
+    scenario: JsValue,
+    options: JsValue,
+    on_progress: Option<js_sys::Function>,
+) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let o: api::ProbabilityRequest = options_from(options, "probability options")?;
+    let mut progress = progress_to(on_progress);
+    to_js(&with_hull(&s, |read| {
+        api::probability(&s, &o, read, &mut progress)
+    })?)
+}
+
+/// `rollStats(scenario, options, onProgress)`: roll maxima in the scenario's irregular sea
+/// without the moment, their Rayleigh and Weibull fits and the most probable largest roll in
+/// an hour (`api::roll_stats`); options `{seeds, record_s}`; `onProgress(done, total)` after
+/// each seed when given.
+#[wasm_bindgen(js_name = rollStats)]
+pub fn roll_stats(
+    scenario: JsValue,
+    options: JsValue,
+    on_progress: Option<js_sys::Function>,
+) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let o: api::RollStatsRequest = options_from(options, "roll-stats options")?;
+    let mut progress = progress_to(on_progress);
+    to_js(&with_hull(&s, |read| {
+        api::roll_stats(&s, &o, read, &mut progress)
+    })?)
+}
+
 /// A progress callback `(done, total)` that calls the page's `onProgress` when it gave one.
 fn progress_to(on_progress: Option<js_sys::Function>) -> impl FnMut(usize, usize) {
     move |done: usize, total: usize| {

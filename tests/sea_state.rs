@@ -136,3 +136,149 @@ fn bad_sea_fields_are_named_and_other_commands_refuse_a_sea() {
         .to_string();
     assert!(e.contains("jonswap"), "{e}");
 }
+
+/// A small JONSWAP sea for the statistics commands: few components, short records.
+const SMALL: &str =
+    r#"{"sea_state":{"hs_m":HS,"tp_s":9,"component_count":20,"seed":3},"heeling":{"lever_m":0.3}}"#;
+
+#[test]
+fn probability_counts_its_samples_and_gives_the_same_numbers_twice() {
+    let s = scenario(&SMALL.replace("HS", "4"));
+    let req = api::ProbabilityRequest {
+        onsets: 6,
+        seeds: 2,
+        record_s: 90.0,
+        thresholds_deg: vec![20.0],
+        ..Default::default()
+    };
+    let a = api::probability(&s, &req, None, &mut |_, _| {}).unwrap();
+    let b = api::probability(&s, &req, None, &mut |_, _| {}).unwrap();
+    assert_eq!(a.dynamic_angle_deg, b.dynamic_angle_deg);
+    assert_eq!(a.dynamic_angle_deg.len(), 12);
+    assert_eq!(a.seeds, vec![3, 4]);
+    let names: Vec<&str> = a.exceedance.iter().map(|e| e.name.as_str()).collect();
+    for n in ["20°", "30°", "40°", "deck edge", "vanishing"] {
+        assert!(names.contains(&n), "{names:?}");
+    }
+    for e in &a.exceedance {
+        let k = a
+            .dynamic_angle_deg
+            .iter()
+            .zip(&a.capsized)
+            .filter(|(d, c)| **c || **d > e.threshold_deg)
+            .count();
+        assert_eq!(e.exceed, k, "{}", e.name);
+        assert_eq!(e.n, 12);
+        assert!(e.lower <= e.probability && e.probability <= e.upper);
+    }
+    for c in &a.convergence {
+        assert_eq!(*c.n.last().unwrap(), 12);
+    }
+    // Onsets: one in each slot of the record after the start-up.
+    for (i, t) in a.t_moment_s[..6].iter().enumerate() {
+        let lo = a.settle_time_s + i as f64 * a.slot_s;
+        assert!(*t >= lo && *t <= lo + a.slot_s, "{t}");
+    }
+    eprintln!(
+        "dynamic angles {:?}, still-water energy balance {:?}",
+        a.dynamic_angle_deg, a.energy_balance_dynamic_angle_deg
+    );
+}
+
+/// In a sea of 5 cm the onsets meet the ship upright and still: every dynamic angle is the
+/// still-water one of `simulate` (within 0.3°).
+#[test]
+fn in_a_calm_sea_every_onset_gives_the_still_water_dynamic_angle() {
+    let s = scenario(&SMALL.replace("HS", "0.05"));
+    let req = api::ProbabilityRequest {
+        onsets: 4,
+        seeds: 1,
+        record_s: 60.0,
+        ..Default::default()
+    };
+    let p = api::probability(&s, &req, None, &mut |_, _| {}).unwrap();
+    let still = api::simulate(
+        &scenario(r#"{"heeling":{"lever_m":0.3},"duration_s":20}"#),
+        None,
+    )
+    .unwrap()
+    .dynamic_angle_deg
+    .unwrap();
+    for d in &p.dynamic_angle_deg {
+        assert!((d - still).abs() < 0.3, "{d} vs still water {still}");
+    }
+}
+
+/// In a head sea an upright ship is excited in roll only parametrically: roll-stats says
+/// so for an upright start; from a heel of 5° the roll swings at its natural period, and the
+/// statistics count its maxima (one a cycle on each side).
+#[test]
+fn roll_stats_need_a_start_and_count_the_maxima_of_the_roll() {
+    let s = scenario(&SMALL.replace("HS", "3"));
+    let req = api::RollStatsRequest {
+        seeds: 1,
+        record_s: 200.0,
+    };
+    let e = api::roll_stats(&s, &req, None, &mut |_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`initial_heel_deg`") && e.contains("parametric"),
+        "{e}"
+    );
+    let heeled = scenario(&SMALL.replace("HS", "3").replace(
+        r#""heeling""#,
+        r#""initial_heel_deg":5,"damping":{"alpha_per_s":0.002,"beta_per_rad":0},"heeling""#,
+    ));
+    let r = api::roll_stats(&heeled, &req, None, &mut |_, _| {}).unwrap();
+    eprintln!(
+        "roll σ {:.3}°, Tz {:.2} s (natural {:.2} s), Rayleigh σ {:.3}°, Weibull k {:.2} λ {:.3}°, largest in an hour {:.2}° / {:.2}°, observed {:.2}°, {} maxima",
+        r.std_roll_deg,
+        r.tz_s,
+        r.natural_roll_period_s,
+        r.rayleigh.scale_deg / 2f64.sqrt(),
+        r.weibull.shape,
+        r.weibull.scale_deg,
+        r.rayleigh.largest_in_an_hour_deg,
+        r.weibull.largest_in_an_hour_deg,
+        r.largest_observed_deg,
+        r.maxima_deg.len()
+    );
+    assert!(
+        (r.tz_s / r.natural_roll_period_s - 1.0).abs() < 0.2,
+        "{}",
+        r.tz_s
+    );
+    let cycles = r.analysed_s / r.tz_s;
+    assert!((r.maxima_deg.len() as f64 / (2.0 * cycles) - 1.0).abs() < 0.1);
+    assert!(r.largest_observed_deg <= 5.0 + 1e-9 && r.largest_observed_deg > 3.0);
+    assert!((r.maxima_per_hour - 7200.0 / r.tz_s).abs() < 1e-9);
+}
+
+#[test]
+fn the_statistics_commands_check_their_options_and_need_a_sea() {
+    let s = scenario(&SMALL.replace("HS", "3"));
+    let bad = api::ProbabilityRequest {
+        confidence: 1.5,
+        ..Default::default()
+    };
+    let e = api::probability(&s, &bad, None, &mut |_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`confidence`"), "{e}");
+    let e = api::roll_stats(&scenario("{}"), &Default::default(), None, &mut |_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`sea_state`"), "{e}");
+    // The work budget refuses a campaign far beyond the limit, naming what sets the cost.
+    let big = api::ProbabilityRequest {
+        onsets: 10_000,
+        seeds: 1000,
+        record_s: 36_000.0,
+        ..Default::default()
+    };
+    let e = api::probability(&s, &big, None, &mut |_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("too much work") && e.contains("--onsets"), "{e}");
+}

@@ -7,6 +7,7 @@
 //! `integrate`, `waves`, rustfft, rayon (native).
 
 pub mod crest_sweep;
+pub mod dynamic_probability;
 pub mod gm_wave;
 pub mod harmonic;
 pub mod mathieu;

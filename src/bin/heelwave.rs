@@ -55,6 +55,44 @@ mod cli {
             #[arg(long)]
             loads: bool,
         },
+        /// In an irregular sea (`sea_state`): the probability that the moment, switched on at
+        /// a random instant, rolls the ship past 30°, 40°, the deck edge, downflooding or
+        /// the vanishing angle, with Clopper–Pearson intervals.
+        Probability {
+            #[command(flatten)]
+            common: Common,
+            /// Onsets on each realisation.
+            #[arg(long, default_value_t = api::ProbabilityRequest::default().onsets)]
+            onsets: usize,
+            /// Realisations: the scenario's sea_state.seed and the next ones.
+            #[arg(long, default_value_t = api::ProbabilityRequest::default().seeds)]
+            seeds: usize,
+            /// Length of each realisation after the start-up (s), over which the onsets
+            /// are drawn.
+            #[arg(long, default_value_t = api::ProbabilityRequest::default().record_s)]
+            record: f64,
+            /// A further threshold (deg); repeat for more.
+            #[arg(long)]
+            threshold: Vec<f64>,
+            /// Downflooding angle (deg), a threshold when given.
+            #[arg(long)]
+            downflooding: Option<f64>,
+            /// Confidence level of the intervals.
+            #[arg(long, default_value_t = api::ProbabilityRequest::default().confidence)]
+            confidence: f64,
+        },
+        /// In an irregular sea without the moment: roll maxima, their Rayleigh and Weibull
+        /// fits and the most probable largest roll in an hour.
+        RollStats {
+            #[command(flatten)]
+            common: Common,
+            /// Realisations: the scenario's sea_state.seed and the next ones.
+            #[arg(long, default_value_t = api::RollStatsRequest::default().seeds)]
+            seeds: usize,
+            /// Length of each realisation after the start-up (s).
+            #[arg(long, default_value_t = api::RollStatsRequest::default().record_s)]
+            record: f64,
+        },
         /// Dynamic angle against the crest position at the moment's onset.
         Sweep {
             #[command(flatten)]
@@ -191,6 +229,39 @@ mod cli {
             ))
         })?;
         Ok(heelwave::input::strip_bom(&text).to_string())
+    }
+
+    /// The request fields of `probability` and `roll-stats` and the options that set them.
+    const PROBABILITY_OPTIONS: &[(&str, &str)] = &[
+        ("onsets", "--onsets"),
+        ("seeds", "--seeds"),
+        ("record_s", "--record"),
+        ("thresholds_deg", "--threshold"),
+        ("downflooding_deg", "--downflooding"),
+        ("confidence", "--confidence"),
+    ];
+
+    /// A request field's error said with the option that set it: `--record (record_s)`.
+    fn option_names(e: Error, options: &[(&str, &str)]) -> Error {
+        match e {
+            Error::InvalidField {
+                field,
+                value,
+                reason,
+            } => match options.iter().find(|(f, _)| *f == field) {
+                Some((f, o)) => Error::InvalidOption {
+                    option: format!("{o} ({f})"),
+                    value,
+                    reason,
+                },
+                None => Error::InvalidField {
+                    field,
+                    value,
+                    reason,
+                },
+            },
+            other => other,
+        }
     }
 
     /// Print a serde value as JSON, or as CSV: array fields become columns (padded), scalars
@@ -367,6 +438,42 @@ mod cli {
                 let sc = scenario(&c)?;
                 let req = crest_request(&crest, !first_swing)?;
                 print(&api::sweep(&sc, &req, read, &mut |_, _| {})?, c.csv)
+            }
+            Command::Probability {
+                common: c,
+                onsets,
+                seeds,
+                record,
+                threshold,
+                downflooding,
+                confidence,
+            } => {
+                let sc = scenario(&c)?;
+                let req = api::ProbabilityRequest {
+                    onsets,
+                    seeds,
+                    record_s: record,
+                    thresholds_deg: threshold,
+                    downflooding_deg: downflooding,
+                    confidence,
+                };
+                let out = api::probability(&sc, &req, read, &mut |_, _| {})
+                    .map_err(|e| option_names(e, PROBABILITY_OPTIONS))?;
+                print(&out, c.csv)
+            }
+            Command::RollStats {
+                common: c,
+                seeds,
+                record,
+            } => {
+                let sc = scenario(&c)?;
+                let req = api::RollStatsRequest {
+                    seeds,
+                    record_s: record,
+                };
+                let out = api::roll_stats(&sc, &req, read, &mut |_, _| {})
+                    .map_err(|e| option_names(e, PROBABILITY_OPTIONS))?;
+                print(&out, c.csv)
             }
             Command::GmWave {
                 common: c,

@@ -1,0 +1,420 @@
+//! The dynamic angle in an irregular sea as a probability (issue 16), and the roll maxima
+//! without the moment.
+//!
+//! # `probability`
+//! For each of M seeds (the scenario's `sea_state.seed`, then the next M − 1: the same
+//! components with new random phases, so the diffraction forces are computed once), one
+//! realisation without the moment is run from rest: the start-up (ramp and settling, as
+//! `simulate`) and then `record_s` seconds, kept as dense output. N onsets are drawn on the
+//! record, one uniformly at random in each of N equal slots of it (jittered stratified
+//! sampling from a ChaCha8 stream of the seed: the onsets cover the record evenly and are on
+//! average a slot apart, where purely random instants would bunch; a slot shorter than a
+//! few natural roll periods makes neighbouring onsets correlated, and the interval below
+//! optimistic: the output gives the slot). Each onset branches from the dense output at its
+//! instant, as the crest sweep does, and runs with the moment on to the first swing
+//! (`simulation::respond`, first swing only). Its sample is the dynamic angle in the
+//! moment's direction (deg, positive towards the moment); a capsize before the first peak
+//! counts as exceeding every threshold.
+//!
+//! Of the N·M samples: the distribution (histogram, exceedance curve by Weibull's plotting
+//! position), the probability of exceeding each threshold (30°, 40°, the deck-edge immersion
+//! angle, a downflooding angle when given, the still-water vanishing angle, and any the user
+//! adds) with its Clopper–Pearson interval (`sea::statistics`; independent samples
+//! assumed), and how the estimate converges with the number of samples (seed by seed, onset
+//! by onset, about ten points a decade).
+//!
+//! # `roll-stats`
+//! Without a moment. Sway and yaw are restrained and the sea is long-crested head or
+//! following, so an upright ship is excited in roll only parametrically (the GZ changing
+//! with the wave along the hull): the run starts from `initial_heel_deg`, and a record whose
+//! roll stays below 0.01° is refused with that explanation. For each seed the start-up and
+//! `record_s` seconds; the roll sampled
+//! every 0.1 s from the dense output after the start-up; one maximum per zero up-crossing
+//! cycle on each side (starboard and port, about the mean roll), pooled; the Rayleigh and
+//! Weibull fits by maximum likelihood, the zero up-crossing period Tz of roll, and the most
+//! probable largest |roll| in an hour, the mode of the largest of N = 2·3600/Tz maxima
+//! (both sides), for both fits, beside the largest observed.
+//!
+//! Depends on: `simulation` (case, start-up, respond), `sea` (components, statistics),
+//! `inputs`, `error`, rand (ChaCha8).
+
+use crate::sea::statistics::{self, Empirical, Exceedance, Interval};
+use crate::simulation::{self, Case};
+use crate::{Error, Result};
+use rand::rngs::ChaCha8Rng;
+use rand::{RngExt, SeedableRng};
+
+/// A threshold of the probability, in degrees, with its name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Threshold {
+    /// What it is: `30°`, `deck edge`, `downflooding`, `vanishing`, or the user's.
+    pub name: String,
+    /// Angle (rad).
+    pub angle: f64,
+}
+
+/// One onset's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnsetSample {
+    /// Seed of the realisation.
+    pub seed: u64,
+    /// Onset time (s).
+    pub t_on: f64,
+    /// Roll at the onset (rad).
+    pub roll_on: f64,
+    /// Dynamic angle in the moment's direction (rad); for a capsize, the capsize angle; for
+    /// a branch that ended without a peak, the largest roll in the moment's direction.
+    pub angle: f64,
+    /// The branch capsized before its first peak.
+    pub capsized: bool,
+    /// The branch ended (duration) without a peak.
+    pub no_peak: bool,
+}
+
+/// Everything `probability` measured.
+#[derive(Clone, Debug)]
+pub struct Probability {
+    /// The samples, seed by seed, in onset order.
+    pub samples: Vec<OnsetSample>,
+    /// Exceedance of each threshold.
+    pub exceedance: Vec<(Threshold, Exceedance)>,
+    /// Convergence of each threshold's estimate with the number of samples.
+    pub convergence: Vec<(Threshold, Vec<Exceedance>)>,
+    /// Histogram of the angles of the samples that did not capsize (rad edges, counts).
+    pub histogram: (Vec<f64>, Vec<usize>),
+    /// Exceedance curve (angle rad, probability) of all samples (capsizes at the capsize
+    /// angle).
+    pub exceedance_curve: Vec<(f64, f64)>,
+    /// Slot of the stratified onsets (s): the record divided by N.
+    pub slot_s: f64,
+    /// Integrator statistics of everything run.
+    pub stats: crate::integrate::Stats,
+}
+
+/// The seeds of a request: the scenario's, then the next ones.
+pub fn seeds(case: &Case, count: usize) -> Result<Vec<u64>> {
+    let sea = case.sea.as_ref().ok_or_else(|| {
+        Error::field(
+            "sea_state",
+            "null",
+            "probability and roll-stats need an irregular sea: give sea_state",
+        )
+    })?;
+    match sea.sea.components.seed {
+        Some(s) => Ok((0..count as u64).map(|i| s.wrapping_add(i)).collect()),
+        None if count == 1 => Ok(vec![0]),
+        None => Err(Error::option(
+            "--seeds",
+            count,
+            "explicit components have no random phases: use one seed",
+        )),
+    }
+}
+
+/// The case with the phases of `seed` (the same components, so the same diffraction
+/// forces; `spectrum` and `disc` as the scenario resolved them). Explicit components are
+/// kept as they are.
+fn with_seed(case: &Case, seed: u64, inputs: &crate::inputs::Inputs) -> Result<Case> {
+    let mut c = case.clone();
+    let (Some(exc), Some(input)) = (c.sea.as_mut(), inputs.sea.as_ref()) else {
+        return Ok(c);
+    };
+    if exc.sea.components.seed.is_none() {
+        return Ok(c);
+    }
+    // Same amplitudes and frequencies, new phases: ChaCha8 of the seed, as
+    // `WaveComponents::from_spectrum` draws them (one uniform per component, in order).
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for comp in &mut exc.sea.components.components {
+        comp.phase = 2.0 * std::f64::consts::PI * rng.random::<f64>();
+    }
+    exc.sea.components.seed = Some(seed);
+    debug_assert!(input.sea.components.components.len() == exc.sea.components.components.len());
+    Ok(c)
+}
+
+/// The realisation of one seed without the moment: start-up and `record_s` seconds.
+fn realisation(case: &Case, record_s: f64) -> Result<simulation::Settled> {
+    let mut c = case.clone();
+    let t_end = case.t_settle + record_s;
+    let te = case.encounter_period();
+    let (_, table) = crate::hydrostatics::hydrostatics(&case.ship)?;
+    c.options.max_steps = simulation::step_allowance(
+        simulation::periods_of(&case.ship, &table),
+        te,
+        &case.options,
+        t_end,
+    );
+    simulation::settle_until(&c, t_end)
+}
+
+/// The thresholds of a request: 30°, 40°, the deck-edge immersion angle and the vanishing
+/// angle of the still-water stability (when the hull has them), the downflooding angle
+/// when given, and `extra` (rad), sorted by angle.
+pub fn thresholds(case: &Case, downflooding: Option<f64>, extra: &[f64]) -> Vec<Threshold> {
+    let mut t = vec![
+        Threshold {
+            name: "30°".into(),
+            angle: 30f64.to_radians(),
+        },
+        Threshold {
+            name: "40°".into(),
+            angle: 40f64.to_radians(),
+        },
+    ];
+    if let Some(d) = case.stability.deck_edge {
+        t.push(Threshold {
+            name: "deck edge".into(),
+            angle: d,
+        });
+    }
+    if let Some(d) = downflooding {
+        t.push(Threshold {
+            name: "downflooding".into(),
+            angle: d,
+        });
+    }
+    if let Some(v) = case.stability.vanishing {
+        t.push(Threshold {
+            name: "vanishing".into(),
+            angle: v,
+        });
+    }
+    for &a in extra {
+        t.push(Threshold {
+            name: format!("{}°", crate::error::shown_number(a.to_degrees())),
+            angle: a,
+        });
+    }
+    t.sort_by(|a, b| a.angle.total_cmp(&b.angle));
+    t
+}
+
+/// How the onsets are drawn and the intervals made.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnsetPlan {
+    /// Onsets on each realisation.
+    pub onsets: usize,
+    /// Length of each realisation after the start-up (s).
+    pub record_s: f64,
+    /// Confidence level of the intervals.
+    pub confidence: f64,
+}
+
+/// `probability`: the plan's onsets on each realisation of each of `seeds`, thresholds
+/// `thresholds`. `progress(done, total)` after each onset.
+pub fn probability(
+    case: &Case,
+    inputs: &crate::inputs::Inputs,
+    seeds: &[u64],
+    plan: OnsetPlan,
+    thresholds: &[Threshold],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Probability> {
+    let OnsetPlan {
+        onsets,
+        record_s,
+        confidence,
+    } = plan;
+    let mut samples = Vec::with_capacity(seeds.len() * onsets);
+    let mut stats = crate::integrate::Stats::default();
+    let slot = record_s / onsets as f64;
+    let total = seeds.len() * onsets;
+    let sign = if case.moment() >= 0.0 { 1.0 } else { -1.0 };
+    for &seed in seeds {
+        let c = with_seed(case, seed, inputs)?;
+        let settled = realisation(&c, record_s)?;
+        stats = stats + settled.stats;
+        // The onsets' stream is the seed's, apart from the phases' (a fixed offset key).
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6f6e_7365_7473_0001);
+        for i in 0..onsets {
+            let t_on = c.t_settle + slot * (i as f64 + rng.random::<f64>());
+            let t_on = t_on.min(c.t_settle + record_s);
+            let y_on = settled.state_at(t_on)?;
+            let r = simulation::respond(&c, t_on, y_on, false, true)?;
+            stats = stats + r.stats;
+            let (angle, capsized, no_peak) = match (r.capsize, r.dynamic_angle) {
+                (Some(_), _) => (c.capsize_angle, true, false),
+                (None, Some((phi, _))) => (phi * sign, false, false),
+                (None, None) => {
+                    let most = r
+                        .extrema
+                        .iter()
+                        .map(|e| e.1 * sign)
+                        .fold(y_on[crate::dynamics::PHI] * sign, f64::max);
+                    (most, false, true)
+                }
+            };
+            samples.push(OnsetSample {
+                seed,
+                t_on,
+                roll_on: y_on[crate::dynamics::PHI],
+                angle,
+                capsized,
+                no_peak,
+            });
+            progress(samples.len(), total);
+        }
+    }
+    // A capsize exceeds every threshold: its sample is +∞ for the counts.
+    let values: Vec<f64> = samples
+        .iter()
+        .map(|s| if s.capsized { f64::INFINITY } else { s.angle })
+        .collect();
+    let mut exceedance = Vec::new();
+    let mut convergence = Vec::new();
+    for t in thresholds {
+        exceedance.push((
+            t.clone(),
+            statistics::exceedance(&values, t.angle, confidence, Interval::ClopperPearson)?,
+        ));
+        convergence.push((
+            t.clone(),
+            statistics::convergence(&values, t.angle, confidence, Interval::ClopperPearson)?,
+        ));
+    }
+    let finite: Vec<f64> = samples
+        .iter()
+        .filter(|s| !s.capsized)
+        .map(|s| s.angle)
+        .collect();
+    let histogram = if finite.is_empty() {
+        (Vec::new(), Vec::new())
+    } else {
+        Empirical::new(&finite)?.histogram(histogram_bins(finite.len()))
+    };
+    let all: Vec<f64> = samples.iter().map(|s| s.angle).collect();
+    let exceedance_curve = Empirical::new(&all)?.exceedance_curve();
+    Ok(Probability {
+        samples,
+        exceedance,
+        convergence,
+        histogram,
+        exceedance_curve,
+        slot_s: slot,
+        stats,
+    })
+}
+
+/// Bins of a histogram of n samples: √n, 5 to 40.
+fn histogram_bins(n: usize) -> usize {
+    ((n as f64).sqrt().round() as usize).clamp(5, 40)
+}
+
+/// Sampling interval of the roll record of `roll-stats` (s).
+pub const ROLL_SAMPLE_S: f64 = 0.1;
+
+/// Largest |roll| (rad) below which a record counts as no roll at all: 0.01°. An upright
+/// DTMB 5415 in a head sea of Hs 3 m rolls 0.0003° from the small asymmetry of its panelled
+/// hull alone, numerical noise rather than a roll to make statistics of.
+const ROLL_AT_REST: f64 = 0.01 * std::f64::consts::PI / 180.0;
+
+/// What `roll-stats` measured.
+#[derive(Clone, Debug)]
+pub struct RollStats {
+    /// Roll maxima (rad, about the mean), both sides pooled.
+    pub maxima: Vec<f64>,
+    /// Mean roll (rad).
+    pub mean_roll: f64,
+    /// Standard deviation of roll (rad).
+    pub std_roll: f64,
+    /// Zero up-crossing period of roll (s).
+    pub tz: f64,
+    /// Rayleigh fit of the maxima.
+    pub rayleigh: statistics::Weibull,
+    /// Weibull fit of the maxima.
+    pub weibull: statistics::Weibull,
+    /// Maxima in an hour (both sides): 2·3600/Tz.
+    pub maxima_per_hour: f64,
+    /// Most probable largest |roll| in an hour (rad): Rayleigh, Weibull.
+    pub largest_in_an_hour: (f64, f64),
+    /// Largest |roll| observed (rad).
+    pub largest_observed: f64,
+    /// Record analysed, in all seeds (s).
+    pub analysed_s: f64,
+    /// Integrator statistics.
+    pub stats: crate::integrate::Stats,
+}
+
+/// `roll-stats`: the roll maxima of `record_s` s after the start-up of each of `seeds`.
+pub fn roll_stats(
+    case: &Case,
+    inputs: &crate::inputs::Inputs,
+    seeds: &[u64],
+    record_s: f64,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<RollStats> {
+    use crate::dynamics::PHI;
+    let mut maxima = Vec::new();
+    let mut stats = crate::integrate::Stats::default();
+    let (mut sum, mut sum2, mut count) = (0.0, 0.0, 0usize);
+    let (mut crossings, mut span) = (0usize, 0.0);
+    let mut largest: f64 = 0.0;
+    for (i, &seed) in seeds.iter().enumerate() {
+        let c = with_seed(case, seed, inputs)?;
+        let settled = realisation(&c, record_s)?;
+        stats = stats + settled.stats;
+        let n = (record_s / ROLL_SAMPLE_S).floor() as usize + 1;
+        let t: Vec<f64> = (0..n)
+            .map(|k| c.t_settle + k as f64 * ROLL_SAMPLE_S)
+            .collect();
+        let x = t
+            .iter()
+            .map(|&t| settled.state_at(t).map(|y| y[PHI]))
+            .collect::<Result<Vec<f64>>>()?;
+        let mean = x.iter().sum::<f64>() / n as f64;
+        sum += x.iter().sum::<f64>();
+        sum2 += x.iter().map(|v| v * v).sum::<f64>();
+        count += n;
+        largest = x.iter().fold(largest, |m, v| m.max(v.abs()));
+        let (k, _) = statistics::zero_upcrossings(&t, &x, mean);
+        crossings += k;
+        span += record_s;
+        maxima.extend(statistics::cycle_maxima(&x, mean));
+        let neg: Vec<f64> = x.iter().map(|v| -v).collect();
+        maxima.extend(statistics::cycle_maxima(&neg, -mean));
+        progress(i + 1, seeds.len());
+    }
+    let maxima: Vec<f64> = maxima.into_iter().filter(|m| *m > 0.0).collect();
+    if largest < ROLL_AT_REST {
+        return Err(Error::field(
+            "initial_heel_deg",
+            case.y0[PHI].to_degrees(),
+            "the roll stays at zero: in a long-crested head or following sea an upright ship is excited in roll only parametrically, which needs a start; give initial_heel_deg (a few degrees), or use probability with the moment",
+        ));
+    }
+    if maxima.len() < 10 || crossings < 2 {
+        return Err(Error::option(
+            "--record",
+            record_s,
+            format!(
+                "the record has {} roll cycles: too few for the statistics of maxima (at least 10); record longer",
+                crossings
+            ),
+        ));
+    }
+    let mean_roll = sum / count as f64;
+    let std_roll = (sum2 / count as f64 - mean_roll * mean_roll)
+        .max(0.0)
+        .sqrt();
+    let tz = span / crossings as f64;
+    let rayleigh = statistics::fit_rayleigh(&maxima)?;
+    let weibull = statistics::fit_weibull(&maxima)?;
+    let per_hour = 2.0 * 3600.0 / tz;
+    Ok(RollStats {
+        largest_in_an_hour: (
+            rayleigh.most_probable_largest(per_hour),
+            weibull.most_probable_largest(per_hour),
+        ),
+        maxima,
+        mean_roll,
+        std_roll,
+        tz,
+        rayleigh,
+        weibull,
+        maxima_per_hour: per_hour,
+        largest_observed: largest,
+        analysed_s: span,
+        stats,
+    })
+}
