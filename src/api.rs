@@ -607,6 +607,23 @@ pub fn estimate(
                 positions: r.positions()?.len(),
             }
         }
+        "probability" => {
+            let r: crate::requests::ProbabilityRequest = opts(options, "probability options")?;
+            r.check()?;
+            Work::Probability {
+                seeds: r.seeds,
+                onsets: r.onsets,
+                record_s: r.record_s,
+            }
+        }
+        "roll-stats" => {
+            let r: crate::requests::RollStatsRequest = opts(options, "roll-stats options")?;
+            r.check()?;
+            Work::RollStats {
+                seeds: r.seeds,
+                record_s: r.record_s,
+            }
+        }
         "coefficients" | "rao" => {
             let r: Omegas = if options.is_null() {
                 Omegas::default()
@@ -624,7 +641,7 @@ pub fn estimate(
             return Err(Error::option(
                 "command",
                 format!("\"{}\"", crate::error::user_text(other)),
-                "must be one of hydrostatics, gz, heeling, simulate, spectrum, sweep, sweep-positions, gm-wave, gz-wave, coefficients, rao, mathieu",
+                "must be one of hydrostatics, gz, heeling, simulate, spectrum, sweep, sweep-positions, probability, roll-stats, gm-wave, gz-wave, coefficients, rao, mathieu",
             ))
         }
     };
@@ -664,15 +681,13 @@ pub fn probability(
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
     require_sea(&inputs, "probability")?;
-    let case = case_of(scenario, &inputs, None)?;
-    let each = case.duration.min(case.roll_period);
     let work = Work::Probability {
         seeds: request.seeds,
         onsets: request.onsets,
         record_s: request.record_s,
-        each_s: each,
     };
     crate::budget::estimate("probability", &inputs, work)?.check()?;
+    let case = case_of(scenario, &inputs, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
     let extra: Vec<f64> = request
         .thresholds_deg

@@ -149,7 +149,8 @@ pub enum Work<'a> {
         points: usize,
     },
     /// `probability`: one realisation of `record_s` seconds after the start-up per seed,
-    /// `onsets` branches of at most `each_s` seconds on each.
+    /// `onsets` branches on each, each to its first swing (priced as the first-swing
+    /// sweep's: the duration or a natural roll period, the shorter).
     Probability {
         /// Seeds (realisations).
         seeds: usize,
@@ -157,8 +158,6 @@ pub enum Work<'a> {
         onsets: usize,
         /// Length of each realisation after the start-up (s).
         record_s: f64,
-        /// Longest branch (s).
-        each_s: f64,
     },
     /// `roll-stats`: one realisation of `record_s` seconds after the start-up per seed,
     /// no moment.
@@ -303,13 +302,10 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             shortest = Some(period);
             let (record, branches, each) = match work {
                 Work::Probability {
-                    onsets,
-                    record_s,
-                    each_s,
-                    ..
+                    onsets, record_s, ..
                 } => {
                     field("--onsets");
-                    (record_s, onsets, each_s)
+                    (record_s, onsets, inputs.duration.min(motions[0]))
                 }
                 Work::RollStats { record_s, .. } => (record_s, 0, 0.0),
                 _ => (0.0, 0, 0.0),

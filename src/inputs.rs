@@ -25,19 +25,6 @@ pub enum MomentShape {
     Pulse,
 }
 
-/// How the time domain models the radiation forces.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Radiation {
-    /// Added mass and damping at one frequency (the encounter frequency of the wave, of the
-    /// sea's peak; in still water the natural roll frequency).
-    #[default]
-    Constant,
-    /// The Cummins form: A∞ and a fitted state-space model of the retardation function
-    /// (`sea::radiation_memory`), its states appended to the equations of motion.
-    Memory,
-}
-
 /// When the moment switches on, after the start-up.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Onset {
@@ -89,8 +76,6 @@ pub struct Inputs {
     pub wave: Option<RegularWave>,
     /// The irregular sea, without the start-up ramp (never together with `wave`).
     pub sea: Option<crate::sea_state::SeaInput>,
-    /// Constant radiation coefficients or the radiation memory.
-    pub radiation: Radiation,
     /// Ship speed (m/s).
     pub speed: f64,
     /// The heeling moment.

@@ -46,7 +46,6 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
             .as_ref()
             .map(|s| s.resolve(g))
             .transpose()?,
-        radiation: scenario.radiation,
         speed: scenario.speed_m_s,
         moment: Moment {
             lever,

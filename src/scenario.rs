@@ -8,7 +8,7 @@
 //! [`MeshDensity`] names, the built-in hulls of the schema), `inputs` (the [`MomentShape`]
 //! names), `error`.
 
-pub use crate::inputs::{MomentShape, Radiation};
+pub use crate::inputs::MomentShape;
 pub use crate::sea_state::SeaState;
 
 use crate::hull::MeshDensity;
@@ -52,8 +52,6 @@ pub struct Scenario {
     pub heeling: HeelingSpec,
     /// `strip`, `none`, or a path to WAMIT-format results.
     pub hydrodynamics: String,
-    /// Radiation forces: constant coefficients or the Cummins memory.
-    pub radiation: Radiation,
     /// Simulated time after the moment's onset (s).
     pub duration_s: f64,
     /// Heel at the start (deg): a roll-decay test when the lever is 0.
@@ -120,7 +118,6 @@ impl Default for Scenario {
             speed_m_s: 0.0,
             heeling: HeelingSpec::default(),
             hydrodynamics: "strip".into(),
-            radiation: Radiation::Constant,
             duration_s: 150.0,
             initial_heel_deg: 0.0,
             solver: Solver::default(),
@@ -413,13 +410,6 @@ impl Scenario {
             w.validate(self.water.gravity_m_s2)?;
         }
         if let Some(sea) = &self.sea_state {
-            if self.wave.is_some() {
-                return Err(Error::field(
-                    "sea_state",
-                    "{…}",
-                    "give either a regular `wave` or an irregular `sea_state`, not both",
-                ));
-            }
             sea.validate()?;
         }
         schema::SPEED.check(self.speed_m_s)?;
@@ -433,6 +423,14 @@ impl Scenario {
                 "hydrodynamics",
                 "\"\"",
                 "must be `strip`, `none` or a path to WAMIT-format results",
+            ));
+        }
+        // After every field's own range, so that a message names the field that is out.
+        if self.sea_state.is_some() && self.wave.is_some() {
+            return Err(Error::field(
+                "sea_state",
+                "{…}",
+                "give either a regular `wave` or an irregular `sea_state`, not both",
             ));
         }
         Ok(())

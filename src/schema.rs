@@ -489,14 +489,6 @@ pub const HYDRODYNAMICS: FieldSpec = other(
     &["strip", "none"],
     "radiation and diffraction: strip (strip theory from the hull), none, or a path to WAMIT-format results (command line)",
 );
-/// `radiation`.
-pub const RADIATION: FieldSpec = other(
-    "radiation",
-    Kind::Choice,
-    false,
-    &["constant", "memory"],
-    "radiation forces: constant (added mass and damping at one encounter frequency) or memory (Cummins: A∞ and a fitted state-space model of the retardation function)",
-);
 /// `duration_s`.
 pub const DURATION: FieldSpec = number(
     "duration_s",
@@ -575,7 +567,6 @@ pub const FIELDS: &[FieldSpec] = &[
     PULSE,
     PHASE_AT_G,
     HYDRODYNAMICS,
-    RADIATION,
     DURATION,
     INITIAL_HEEL,
     RTOL,

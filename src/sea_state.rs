@@ -211,9 +211,12 @@ impl SeaState {
                     ));
                 }
                 schema::HS.check(self.hs_m)?;
+                if let Some(tz) = self.tz_s {
+                    schema::TZ.check(tz)?;
+                }
                 match (self.tp_s, self.tz_s) {
                     (Some(tp), _) => schema::TP.check(tp)?,
-                    (None, Some(tz)) => schema::TZ.check(tz)?,
+                    (None, Some(_)) => {}
                     (None, None) => {
                         return Err(Error::field(
                             "sea_state.tp_s",

@@ -11,6 +11,7 @@ use heelwave::hull::MeshDensity;
 use heelwave::scenario::{
     Damping, HeelingSpec, Loading, MomentShape, Scenario, Solver, Water, Wave,
 };
+use heelwave::sea_state::{Component, SeaState, SpectrumName};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -466,6 +467,25 @@ fn every_field_given() -> Scenario {
             steepness: Some(0.02),
             heading_deg: 180.0,
         }),
+        sea_state: Some(SeaState {
+            spectrum: SpectrumName::Jonswap,
+            hs_m: 4.0,
+            tp_s: Some(10.0),
+            tz_s: Some(7.5),
+            gamma: 3.3,
+            sigma_a: 0.07,
+            sigma_b: 0.09,
+            components: vec![Component {
+                amplitude_m: 1.0,
+                omega_rad_s: 0.6,
+                phase_deg: 0.0,
+            }],
+            component_count: 200,
+            omega_min_rad_s: Some(0.3),
+            omega_max_rad_s: Some(2.0),
+            seed: 1,
+            heading_deg: 180.0,
+        }),
         speed_m_s: 0.0,
         heeling: HeelingSpec {
             lever_m: Some(0.5),
@@ -647,6 +667,7 @@ fn the_scenario_table_lists_exactly_the_fields_of_the_schema() {
 fn defaults() -> Value {
     let s = Scenario {
         wave: Some(Wave::default()),
+        sea_state: Some(SeaState::default()),
         ..Scenario::default()
     };
     serde_json::to_value(s).unwrap()
@@ -730,6 +751,13 @@ fn values_outside_a_documented_range_are_refused_naming_the_field() {
         for x in outside {
             checked += 1;
             let mut v = context.clone();
+            // A scenario gives a regular wave or an irregular sea, not both.
+            let other = if r.path.starts_with("sea_state.") {
+                "wave"
+            } else {
+                "sea_state"
+            };
+            v.as_object_mut().expect("an object").remove(other);
             set_path(&mut v, &r.path, Value::from(x));
             let result = Scenario::from_json(&v.to_string())
                 .and_then(|s| heelwave::api::resolve(&s, None).map(|_| ()));

@@ -47,6 +47,8 @@ function nodeOf(f, prev) {
     case 'text': return { t: 'str', nullable, max: LINK_TEXT_MAX, field: f };
     case 'choice': return { t: 'enum', nullable, values: f.choices, field: f };
     case 'object': return { t: 'obj', nullable, fields: prev?.fields ?? {}, field: f };
+    // A list of objects (`sea_state.components`): kept as given, the core checks its entries.
+    case 'list': return { t: 'list', nullable, field: f };
     default: throw new Error(`schema field ${f.path}: unknown kind ${f.kind}`);
   }
 }
@@ -117,6 +119,9 @@ export function clean(value, node, path, notes) {
     case 'str':
       if (typeof value === 'string' && value.length <= node.max) return value;
       notes.push(`${at}: not a short text, ignored`); return undefined;
+    case 'list':
+      if (Array.isArray(value) && value.length <= 2000 && value.every((e) => e !== null && typeof e === 'object' && !Array.isArray(e))) return structuredClone(value);
+      notes.push(`${at}: not a list of objects, ignored`); return undefined;
     case 'enum':
       if (node.values.includes(value)) return value;
       notes.push(`${at}: must be one of ${node.values.join(', ')}, ignored`); return undefined;
