@@ -224,7 +224,7 @@ pub fn probability(
     for &seed in seeds {
         let c = with_seed(case, seed, inputs)?;
         let settled = realisation(&c, record_s)?;
-        stats = stats + settled.stats;
+        stats += settled.stats;
         // The onsets' stream is the seed's, apart from the phases' (a fixed offset key).
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6f6e_7365_7473_0001);
         for i in 0..onsets {
@@ -232,7 +232,7 @@ pub fn probability(
             let t_on = t_on.min(c.t_settle + record_s);
             let y_on = settled.state_at(t_on)?;
             let r = simulation::respond(&c, t_on, y_on, false, true)?;
-            stats = stats + r.stats;
+            stats += r.stats;
             let (angle, capsized, no_peak) = match (r.capsize, r.dynamic_angle) {
                 (Some(_), _) => (c.capsize_angle, true, false),
                 (None, Some((phi, _))) => (phi * sign, false, false),
@@ -353,7 +353,7 @@ pub fn roll_stats(
     for (i, &seed) in seeds.iter().enumerate() {
         let c = with_seed(case, seed, inputs)?;
         let settled = realisation(&c, record_s)?;
-        stats = stats + settled.stats;
+        stats += settled.stats;
         let n = (record_s / ROLL_SAMPLE_S).floor() as usize + 1;
         let t: Vec<f64> = (0..n)
             .map(|k| c.t_settle + k as f64 * ROLL_SAMPLE_S)
