@@ -10,12 +10,13 @@
 pub use crate::analysis::crest_sweep::ProgressFn;
 pub use crate::analysis::rao_time_domain::TimeDomainRao;
 pub use crate::outputs::{
-    CoefficientsOut, HeelingOut, HydrostaticsOut, Loads, MathieuOut, RaoOut, Series, SimulationOut,
-    SpectrumOut, StatsOut, SweepOut, WaveProfile,
+    AngleLimits, CoefficientsOut, CriteriaOut, HeelingOut, HydrostaticsOut, Loads, MathieuOut,
+    RaoOut, Series, SimulationOut, SpectrumOut, StatsOut, SweepOut, WaveProfile, WeatherRun,
+    WeatherTimeDomain,
 };
 pub use crate::requests::{
-    GmWaveRequest, GzRequest, HeelLimits, OmegaRange, ProbabilityRequest, RollStatsRequest,
-    SimulateOptions, SweepRequest, GZ_LIMITS, GZ_WAVE_LIMITS,
+    CriteriaOptions, GmWaveRequest, GzRequest, HeelLimits, OmegaRange, ProbabilityRequest,
+    RollStatsRequest, SimulateOptions, SweepRequest, GZ_LIMITS, GZ_WAVE_LIMITS,
 };
 pub use crate::resolve::HullReader;
 
@@ -94,11 +95,115 @@ pub fn heeling_in(
         Some(shared) => shared.for_scenario(scenario).stability(&inputs.ship)?,
         None => hydrostatics::stability(&inputs.ship)?,
     };
-    let h = hydrostatics::heeling(&inputs.ship, &st, inputs.lever()?)?;
+    let m = simulation::moment_of(&inputs, &st)?;
     Ok(HeelingOut {
-        heeling: h,
+        heeling: m.heeling,
         gm_m: st.gm,
         vanishing_angle_deg: st.vanishing.map(f64::to_degrees),
+        moment_cause: m.words,
+    })
+}
+
+/// `heelwave criteria`: the verdicts of IS Code 2008 Part A 2.2, 2.3 (with the windage),
+/// 3.1 (a passenger ship) and the Level 1 checks of MSC.1/Circ.1627 on the scenario's
+/// loading, the free-surface moment raising KG; with `time_domain` also the weather
+/// criterion's scenario run in still water and in the scenario's wave.
+pub fn criteria(scenario: &Scenario, time_domain: bool, read: HullReader) -> Result<CriteriaOut> {
+    let inputs = crate::resolve::resolve(scenario, read)?;
+    let fluid = &inputs.ship;
+    // The report shows KG as loaded and its free-surface correction: evaluate from the
+    // solid KG with the moment.
+    let solid = Ship::new(
+        fluid.hull.clone(),
+        fluid.mass,
+        fluid.kg - inputs.free_surface_rise_m,
+        fluid.lcg,
+        fluid.kxx,
+        fluid.kyy,
+        fluid.rho,
+        fluid.g,
+    );
+    let mut report = crate::criteria::evaluate(&solid, &inputs.officer)?;
+    report.notes.splice(0..0, inputs.notes.iter().cloned());
+    let weather_time_domain = match (&report.weather, time_domain) {
+        (Some(w), true) => Some(weather_in_time_domain(scenario, w, read)?),
+        (None, true) => {
+            report.notes.push(
+                "weather criterion in the time domain not run: give criteria.windage_area_m2 and criteria.windage_height_m".into(),
+            );
+            None
+        }
+        _ => None,
+    };
+    Ok(CriteriaOut {
+        hull: fluid.hull.name.clone(),
+        report,
+        weather_time_domain,
+    })
+}
+
+/// The weather criterion's scenario in the time domain: the wind cause with the gust shape,
+/// in still water and in the scenario's wave, beside the a/b balance of `w`.
+fn weather_in_time_domain(
+    scenario: &Scenario,
+    w: &crate::criteria::is_code::WeatherCriterion,
+    read: HullReader,
+) -> Result<WeatherTimeDomain> {
+    let mut gust = scenario.clone();
+    gust.heeling.cause = Some(crate::scenario::HeelingCause {
+        kind: crate::scenario::CauseKind::Wind,
+        ..Default::default()
+    });
+    gust.heeling.shape = crate::inputs::MomentShape::Gust;
+    gust.heeling.lever_m = None;
+    let run = |s: &Scenario| -> Result<(WeatherRun, Option<f64>)> {
+        let out = simulate(s, read)?;
+        let sea = match (out.wave_length_m, out.wave_height_m) {
+            (Some(l), Some(h)) => format!(
+                "regular wave λ {l:.1} m, H {h:.2} m, {}",
+                if s.wave
+                    .as_ref()
+                    .is_some_and(|w| w.heading_deg.to_radians().cos() < 0.0)
+                {
+                    "head sea"
+                } else {
+                    "following sea"
+                }
+            ),
+            _ => "still water".into(),
+        };
+        Ok((
+            WeatherRun {
+                dynamic_angle_deg: out.dynamic_angle_deg,
+                max_roll_deg: out.max_roll_deg,
+                capsized: out.capsized,
+                angle_limits: out.angle_limits,
+                sea,
+            },
+            out.energy_balance_dynamic_angle_deg,
+        ))
+    };
+    let mut still = gust.clone();
+    still.wave = None;
+    let (still_water, balance) = run(&still)?;
+    let mut notes = vec![
+        "the Code's scenario: the ship under the steady wind lw1 rolled to windward to φ0 − φ1 and released at rest there under the gust lw2; the time domain adds what the Code leaves out (heave and pitch coupling, the roll damping, and in the wave the changing waterplane)".to_string(),
+    ];
+    let wave = match &scenario.wave {
+        Some(_) => Some(run(&gust)?.0),
+        None => {
+            notes.push("no wave in the scenario: give wave to run the gust in a regular head or following wave".into());
+            None
+        }
+    };
+    Ok(WeatherTimeDomain {
+        roll_back_heel_deg: w.roll_back_heel_deg.unwrap_or(f64::NAN),
+        gust_lever_m: w.lw2_m,
+        area_balance_angle_deg: balance,
+        phi2_deg: w.phi2_deg,
+        still_water,
+        wave,
+        notes,
     })
 }
 
@@ -204,6 +309,14 @@ pub fn simulate_in(
             elevation_m: profile.iter().map(|p| p.1).collect(),
         },
         notes: case.notes.clone(),
+        moment_cause: case.moment_cause.clone(),
+        angle_limits: crate::outputs::AngleLimits::new(
+            r.dynamic_angle.map(|d| d.0.to_degrees()),
+            r.max_roll.to_degrees(),
+            case.stability.deck_edge.map(f64::to_degrees),
+            case.downflooding.map(f64::to_degrees),
+            case.stability.vanishing.map(f64::to_degrees),
+        ),
     })
 }
 
@@ -453,8 +566,19 @@ pub const MATHIEU_EPSILON: (f64, f64, usize) = (0.0, 1.0, 41);
 /// `heelwave mathieu`: the operating point of the upright ship in the scenario's wave (mean
 /// GM and its amplitude from the quasi-static GM in the wave at the crest positions of the
 /// default sweep, the encounter frequency, the linear roll damping) on the Ince–Strutt chart
-/// (the paper's Fig. 18).
+/// (the paper's Fig. 18); the GM with the pressure hydrostatic below the local surface (as
+/// `gm-wave`'s default), said in the output's `pressure`.
 pub fn mathieu(scenario: &Scenario, read: HullReader) -> Result<MathieuOut> {
+    mathieu_with(scenario, gm_wave::WavePressure::Hydrostatic, read)
+}
+
+/// `heelwave mathieu --pressure P`: [`mathieu`] with the GM in the wave under the chosen
+/// pressure.
+pub fn mathieu_with(
+    scenario: &Scenario,
+    pressure: gm_wave::WavePressure,
+    read: HullReader,
+) -> Result<MathieuOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
     let wave = inputs.require_wave("the Mathieu chart")?;
     let ship = &inputs.ship;
@@ -463,7 +587,7 @@ pub fn mathieu(scenario: &Scenario, read: HullReader) -> Result<MathieuOut> {
         positions: positions.len(),
     };
     crate::budget::estimate("mathieu", &inputs, work)?.check()?;
-    let gm = gm_wave::gm_in_wave(ship, wave, &positions)?;
+    let gm = gm_wave::gm_in_wave_with(ship, wave, &positions, pressure)?;
     let we = wave.encounter_frequency(inputs.speed);
     let (gm_m, gm_a) = (
         0.5 * (gm.gm_max_m + gm.gm_min_m),
@@ -478,6 +602,48 @@ pub fn mathieu(scenario: &Scenario, read: HullReader) -> Result<MathieuOut> {
         gm_mean_m: gm_m,
         gm_amplitude_m: gm_a,
         encounter_frequency_rad_s: we,
+        pressure,
+        pressure_model: pressure.describe(),
+    })
+}
+
+/// The mesh of a scenario's hull and how it floats at the scenario's loading: panels,
+/// enclosed volume, upright draft and GMt, GZ at 30° (`meshFigures` in the WebAssembly door,
+/// which sets an imported mesh beside its time-domain mesh of `mesh_stations`).
+pub fn mesh_figures(scenario: &Scenario, read: HullReader) -> Result<crate::outputs::MeshFigures> {
+    let inputs = crate::resolve::resolve(scenario, read)?;
+    crate::budget::estimate("mesh-figures", &inputs, Work::Gz { points: 0 })?.check()?;
+    let ship = &inputs.ship;
+    let (pose, table) = hydrostatics::hydrostatics(ship)?;
+    let (_, gz_30) = hydrostatics::balance_at_heel(
+        ship,
+        30f64.to_radians(),
+        Some((pose.z_g, pose.trim)),
+        &mut crate::pressure::Workspace::default(),
+    )?;
+    Ok(crate::outputs::MeshFigures {
+        panels: ship.hull.mesh.panel_count(),
+        mesh_stations: scenario.mesh_stations,
+        enclosed_volume_m3: ship.hull.mesh.volume_and_centroid().0,
+        // In the scenario's own terms, so that it can be given back as a loading: KG before
+        // the free-surface rise, LCG as `loading.lcg_m` reads it (from the AP, or the mesh's
+        // own x for a bare mesh without `hull_ap_x_m`: `resolve`'s `lcg_of`).
+        loading: crate::scenario::Loading {
+            displacement_t: Some(ship.mass / 1000.0),
+            draft_m: None,
+            kg_m: Some(ship.kg - inputs.free_surface_rise_m),
+            lcg_m: Some(if ship.hull.from_mesh && scenario.hull_ap_x_m.is_none() {
+                ship.lcg
+            } else {
+                ship.lcg - ship.hull.ap_x_m
+            }),
+            kxx_m: Some(ship.kxx),
+            kyy_m: Some(ship.kyy),
+            free_surface_moment_t_m: scenario.loading.free_surface_moment_t_m,
+        },
+        draft_m: table.draft_m,
+        gmt_m: table.gmt_m,
+        gz_30_m: gz_30,
     })
 }
 

@@ -3,26 +3,77 @@
 //! page passes), the loading completed from the hull file or assumed (said in the notes) and
 //! checked against the hull, the `hydrodynamics` text parsed once, the roll damping, the
 //! wave built once ([`regular_wave`]), the speed, the heeling moment, the solver options.
-//! Every command resolves its scenario here and nowhere else.
+//! Every command resolves its scenario here and nowhere else. A hull file already loaded
+//! (the page's registry) is lent to the resolves with [`with_loaded_hull`] instead of being
+//! read and parsed again.
 //!
 //! The resolving methods of [`Scenario`] ([`Scenario::load_hull`], [`Scenario::ship`],
 //! [`Scenario::damping_of`]) are written here too, so the schema module itself loads nothing.
-//! Depends on: `scenario` (reads it), `inputs` (what it gives), `hull`, `ship`, `pressure`
-//! (displacement at a draft), `waves`, `hydro_source`, `hydrostatics`, `integrate`, `error`.
+//! Depends on: `scenario` (reads it), `inputs` (what it gives), `hull` (with
+//! `hull::parametric` for a hull from dimensions), `heeling_causes` (a moment from its
+//! cause), `criteria` (the officer's inputs), `ship`, `pressure` (displacement at a draft), `waves`, `hydro_source`, `hydrostatics`, `integrate`, `error`.
 
-use crate::hull::{builtin_hull, builtin_names, load_hull, Hull};
+use crate::heeling_causes::HeelingMoment;
+use crate::hull::{builtin_hull, builtin_names, load_hull_with, Hull};
 use crate::hydro_source::Hydrodynamics;
 use crate::hydrostatics::LeverSpec;
 use crate::inputs::{Inputs, Moment};
 use crate::integrate::Options;
-use crate::scenario::{Scenario, Wave};
+use crate::scenario::{CauseKind, HeelingCause, Scenario, Wave};
 use crate::ship::Ship;
 use crate::waves::RegularWave;
 use crate::{Error, Result};
+use std::cell::RefCell;
+use std::sync::Arc;
 
 /// Reads the bytes of a hull file named in a scenario (the CLI reads paths; the page passes
 /// file contents in the scenario itself and gives no reader).
 pub type HullReader<'a> = Option<&'a dyn Fn(&str) -> Result<Vec<u8>>>;
+
+/// A hull file already read, parsed and checked, for the scenarios that name it: what the
+/// page's registry of hull files (`registerHullFile` in the WebAssembly door) keeps, so a
+/// 200 000-facet STL is parsed once, not on every change of the form.
+#[derive(Clone, Debug)]
+pub struct LoadedHull {
+    /// The scenario `hull` it answers (the file name).
+    pub name: String,
+    /// What it was loaded with ([`Scenario::hull_load_key`]): a scenario asking for another
+    /// panel density loads the file afresh.
+    pub key: String,
+    /// The hull.
+    pub hull: Arc<Hull>,
+}
+
+thread_local! {
+    /// The hull [`with_loaded_hull`] lends to the resolves it runs (one thread's: the page's
+    /// workers each have their own module and registry).
+    static LOADED: RefCell<Option<LoadedHull>> = const { RefCell::new(None) };
+}
+
+/// Run `f` with `loaded` lent to every resolve inside it: a scenario whose `hull` and load
+/// key match takes a copy of that hull instead of reading and parsing the file (the door
+/// that keeps loaded hulls calls the commands inside this; the commands' signatures stay).
+pub fn with_loaded_hull<T>(loaded: LoadedHull, f: impl FnOnce() -> T) -> T {
+    struct Restore(Option<LoadedHull>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            let previous = self.0.take();
+            LOADED.with(|l| *l.borrow_mut() = previous);
+        }
+    }
+    let _restore = Restore(LOADED.with(|l| l.borrow_mut().replace(loaded)));
+    f()
+}
+
+/// The lent hull for this scenario, if [`with_loaded_hull`] lent one that matches.
+fn lent_hull(scenario: &Scenario) -> Option<Arc<Hull>> {
+    LOADED.with(|l| {
+        l.borrow()
+            .as_ref()
+            .filter(|h| h.name == scenario.hull && h.key == scenario.hull_load_key())
+            .map(|h| Arc::clone(&h.hull))
+    })
+}
 
 /// Resolve a scenario into the core inputs: validate it, load its hull, complete and check
 /// the loading, and translate every other field into SI core types.
@@ -32,6 +83,10 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
     let (ship, notes) = scenario.ship(hull)?;
     let g = ship.g;
     let h = &scenario.heeling;
+    let cause = match &h.cause {
+        Some(c) => Some(heeling_cause(scenario, c, &ship)?),
+        None => None,
+    };
     let lever = match (h.lever_m, h.target_dynamic_angle_deg) {
         (Some(l), _) => Some(LeverSpec::Lever(l)),
         (None, Some(a)) => Some(LeverSpec::TargetDynamicAngle(a.to_radians())),
@@ -53,7 +108,12 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
             pulse_roll_periods: h.pulse_roll_periods,
             crest_position: h.crest_position,
             phase_at_g: h.phase_at_g_deg.map(f64::to_radians),
+            cause,
         },
+        officer: scenario
+            .criteria
+            .officer_inputs(scenario.loading.free_surface_moment_t_m),
+        free_surface_rise_m: scenario.loading.free_surface_moment_t_m * 1000.0 / ship.mass,
         duration: scenario.duration_s,
         initial_heel: scenario.initial_heel_deg.to_radians(),
         solver: Options {
@@ -66,6 +126,96 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
     })
 }
 
+/// The heeling moment of a scenario's `heeling.cause` on `ship` (as loaded, its
+/// displacement and KG; the wind's underwater lateral centre at half the mean draught unless
+/// `criteria.underwater_lateral_centre_depth_m` gives it). Its time shape is a step at 0;
+/// the scenario's `heeling.shape` applies in the time domain.
+pub fn heeling_cause(
+    scenario: &Scenario,
+    cause: &HeelingCause,
+    ship: &Ship,
+) -> Result<HeelingMoment> {
+    let delta_t = ship.mass / 1000.0;
+    let need = |v: Option<f64>, name: &str| {
+        v.ok_or_else(|| Error::field(&format!("heeling.cause.{name}"), "null", "must be given"))
+    };
+    let c = &scenario.criteria;
+    let mut m = match cause.kind {
+        CauseKind::Moment => HeelingMoment::constant_moment(
+            need(cause.moment_kn_m, "moment_kn_m")?,
+            delta_t,
+            ship.g,
+        )?,
+        CauseKind::Wind => {
+            let area = c.windage_area_m2.ok_or_else(|| {
+                Error::field(
+                    "criteria.windage_area_m2",
+                    "null",
+                    "the wind cause needs it",
+                )
+            })?;
+            let height = c.windage_height_m.ok_or_else(|| {
+                Error::field(
+                    "criteria.windage_height_m",
+                    "null",
+                    "the wind cause needs it",
+                )
+            })?;
+            let depth = match c.underwater_lateral_centre_depth_m {
+                Some(d) => d,
+                None => {
+                    let (_, t) = crate::hydrostatics::hydrostatics(ship)?;
+                    0.25 * (t.draft_aft_m + t.draft_fwd_m)
+                }
+            };
+            HeelingMoment::weather_wind(area, height, depth, ship.weight(), 0.0)?
+        }
+        CauseKind::WeightShift => HeelingMoment::weight_shift(
+            need(cause.weight_t, "weight_t")?,
+            need(cause.transverse_m, "transverse_m")?,
+            delta_t,
+        )?,
+        CauseKind::CraneLift => HeelingMoment::crane_lift(
+            need(cause.weight_t, "weight_t")?,
+            need(cause.load_kg_m, "load_kg_m")?,
+            need(cause.load_y_m, "load_y_m")?,
+            need(cause.boom_head_height_m, "boom_head_height_m")?,
+            need(cause.outreach_m, "outreach_m")?,
+            delta_t,
+        )?,
+        CauseKind::Crowding => {
+            let crowd = c.crowding().ok_or_else(|| {
+                Error::field(
+                    "criteria.crowding_persons",
+                    "null",
+                    "the crowding cause needs criteria.crowding_persons and criteria.crowding_shift_m",
+                )
+            })?;
+            HeelingMoment::passenger_crowding(
+                crowd.persons,
+                crowd.mass_per_person_kg,
+                crowd.transverse_shift_m,
+                delta_t,
+            )?
+        }
+    };
+    if ship.kg + m.kg_rise_m >= ship.hull.height_m() {
+        return Err(Error::field(
+            "heeling.cause.boom_head_height_m",
+            cause
+                .boom_head_height_m
+                .map_or("null".to_string(), crate::error::shown_number),
+            format!(
+                "the lift raises G by {:.3} m to {:.3} m, above the deck",
+                m.kg_rise_m,
+                ship.kg + m.kg_rise_m
+            ),
+        ));
+    }
+    m.shape = crate::heeling_causes::TimeShape::Step { onset_s: 0.0 };
+    Ok(m)
+}
+
 /// The regular wave of a scenario's `wave` under gravity `g` (m/s²): its height (given, or
 /// steepness × λ), frequency and heading (deg → rad); no ramp.
 pub fn regular_wave(w: &Wave, g: f64) -> RegularWave {
@@ -75,9 +225,77 @@ pub fn regular_wave(w: &Wave, g: f64) -> RegularWave {
 impl Scenario {
     /// Load the scenario's hull: a built-in name, or (when `read` is given, the CLI) a path
     /// whose bytes `read` returns, or otherwise the hull file contents themselves (the page).
+    /// A mesh's perpendiculars (`hull_lpp_m`, `hull_ap_x_m`) are applied here; they are
+    /// refused for a hull that has its own (a sections file, a built-in, `dimensions`).
     pub fn load_hull(&self, read: HullReader) -> Result<Hull> {
+        let mut hull = self.load_hull_as_given(read)?;
+        let given = [
+            ("hull_lpp_m", self.hull_lpp_m),
+            ("hull_ap_x_m", self.hull_ap_x_m),
+        ];
+        if !hull.from_mesh {
+            if let Some((field, Some(v))) = given.iter().find(|(_, v)| v.is_some()) {
+                return Err(Error::field(
+                    field,
+                    v,
+                    format!(
+                        "applies to STL and GDF meshes only: {} has its own perpendiculars",
+                        hull.name
+                    ),
+                ));
+            }
+            return Ok(hull);
+        }
+        let (lo, hi) = hull.mesh.bounds();
+        if let Some(ap) = self.hull_ap_x_m {
+            if ap < lo.x || ap > hi.x {
+                return Err(Error::field(
+                    "hull_ap_x_m",
+                    ap,
+                    format!(
+                        "must lie along the mesh, between x = {:.3} and {:.3} m",
+                        lo.x, hi.x
+                    ),
+                ));
+            }
+        }
+        if let Some(l) = self.hull_lpp_m {
+            let ap = self.hull_ap_x_m.unwrap_or(hull.ap_x_m);
+            if ap + l > hi.x + 0.01 * (hi.x - lo.x) {
+                return Err(Error::field(
+                    "hull_lpp_m",
+                    l,
+                    format!(
+                        "puts the forward perpendicular at x = {:.3} m, beyond the bow of the mesh (x = {:.3} m)",
+                        ap + l,
+                        hi.x
+                    ),
+                ));
+            }
+        }
+        hull.set_perpendiculars(self.hull_lpp_m, self.hull_ap_x_m);
+        Ok(hull)
+    }
+
+    /// The hull named by `hull`, perpendiculars as its file gives or guesses them.
+    fn load_hull_as_given(&self, read: HullReader) -> Result<Hull> {
+        if self.hull == crate::scenario::HULL_FROM_DIMENSIONS {
+            let spec = self.hull_spec.as_ref().ok_or_else(|| {
+                Error::field(
+                    "hull_spec",
+                    "null",
+                    "must be given with hull \"dimensions\"",
+                )
+            })?;
+            return Ok(crate::hull::parametric::build(spec, self.mesh)?.hull);
+        }
         if builtin_names().contains(&self.hull.as_str()) {
             return builtin_hull(&self.hull, self.mesh);
+        }
+        if let Some(hull) = lent_hull(self) {
+            // A copy of the parsed, checked mesh: a memory copy, against the parse and the
+            // checks (self-intersection included) of the whole file.
+            return Ok(Hull::clone(&hull));
         }
         if self.hull.trim().is_empty() {
             return Err(Error::field(
@@ -101,10 +319,26 @@ impl Scenario {
                     }
                     other => other?,
                 };
-                load_hull(&self.hull, &bytes, self.mesh)
+                load_hull_with(&self.hull, &bytes, self.mesh, self.mesh_stations)
             }
-            None => load_hull("hull file", self.hull.as_bytes(), self.mesh),
+            None => load_hull_with(
+                "hull file",
+                self.hull.as_bytes(),
+                self.mesh,
+                self.mesh_stations,
+            ),
         }
+    }
+
+    /// What the hull loaded from a file depends on besides the file itself: the panel
+    /// density and the stations an imported mesh is cut into. Two scenarios with the same `hull` and key load the same
+    /// hull.
+    pub fn hull_load_key(&self) -> String {
+        format!(
+            "{} {:?}",
+            serde_json::to_string(&self.mesh).unwrap_or_default(),
+            self.mesh_stations
+        )
     }
 
     /// Resolve the scenario into a ship in water: the hull with its loading, every absent
@@ -134,7 +368,40 @@ impl Scenario {
             v
         });
         let (rho, g) = (self.water.density_kg_m3, self.water.gravity_m_s2);
+        let kg = self.kg_with_free_surface(&hull, kg, mass, &mut notes)?;
         Ok((Ship::new(hull, mass, kg, lcg, kxx, kyy, rho, g), notes))
+    }
+
+    /// KG (m) raised by the free-surface moment FSM/Δ (`loading.free_surface_moment_t_m`),
+    /// with a note when it moves; still below the deck.
+    fn kg_with_free_surface(
+        &self,
+        hull: &Hull,
+        kg: f64,
+        mass: f64,
+        notes: &mut Vec<String>,
+    ) -> Result<f64> {
+        let fsm = self.loading.free_surface_moment_t_m;
+        if fsm == 0.0 {
+            return Ok(kg);
+        }
+        let rise = fsm * 1000.0 / mass;
+        let fluid = kg + rise;
+        let top = hull.height_m();
+        if fluid >= top {
+            return Err(Error::field(
+                "loading.free_surface_moment_t_m",
+                fsm,
+                format!(
+                    "raises KG by {rise:.3} m to {fluid:.3} m, above the deck of {} ({top:.3} m)",
+                    hull.name
+                ),
+            ));
+        }
+        notes.push(format!(
+            "free-surface moment {fsm} t·m: KG {kg:.3} m raised by FSM/Δ = {rise:.3} m to {fluid:.3} m (the fluid KG every result uses)"
+        ));
+        Ok(fluid)
     }
 
     /// KG (m above the baseline): the scenario's, the hull file's, or half the hull's height;
@@ -171,11 +438,24 @@ impl Scenario {
         Ok(kg)
     }
 
-    /// LCG (m from the AP): the scenario's, the hull file's, or the hull's volume centroid;
-    /// along the hull.
+    /// LCG in the hull frame (m): `loading.lcg_m` (from the AP) or the hull file's, put at
+    /// the AP + LCG; or the hull's volume centroid; along the hull. For a bare mesh whose AP
+    /// the scenario does not give (`hull_ap_x_m`), `loading.lcg_m` is still read as the
+    /// mesh's own x, as before, with a deprecation note: results of such scenarios are
+    /// unchanged.
     fn lcg_of(&self, hull: &Hull, notes: &mut Vec<String>) -> Result<f64> {
-        let lcg = match self.loading.lcg_m.or(hull.particulars.lcg_m) {
-            Some(v) => v,
+        let from_ap = self.loading.lcg_m.or(hull.particulars.lcg_m);
+        let legacy = hull.from_mesh && self.hull_ap_x_m.is_none();
+        let lcg = match from_ap {
+            Some(v) if legacy => {
+                notes.push(format!(
+                    "deprecated: loading.lcg_m = {v} read as the mesh's own x, as before, because the scenario does not give hull_ap_x_m; give hull_ap_x_m and loading.lcg_m is measured from the aft perpendicular, as for every other hull (from the AP guessed here, x = {:.3} m, this LCG would be {:.3} m)",
+                    hull.ap_x_m,
+                    v - hull.ap_x_m
+                ));
+                v
+            }
+            Some(v) => hull.ap_x_m + v,
             None => {
                 let (_, c) = hull.mesh.volume_and_centroid();
                 notes.push(format!(
@@ -187,12 +467,19 @@ impl Scenario {
         };
         let (lo, hi) = hull.mesh.bounds();
         if lcg < lo.x || lcg > hi.x {
+            let datum = if legacy { 0.0 } else { hull.ap_x_m };
+            let datum_text = if datum == 0.0 {
+                String::new()
+            } else {
+                " from the aft perpendicular".to_string()
+            };
             return Err(Error::field(
                 "loading.lcg_m",
-                lcg,
+                lcg - datum,
                 format!(
-                    "must lie along the hull, between {:.3} and {:.3} m",
-                    lo.x, hi.x
+                    "must lie along the hull, between {:.3} and {:.3} m{datum_text}",
+                    lo.x - datum,
+                    hi.x - datum
                 ),
             ));
         }

@@ -9,7 +9,8 @@
 
 use heelwave::hull::MeshDensity;
 use heelwave::scenario::{
-    Damping, HeelingSpec, Loading, MomentShape, Scenario, Solver, Water, Wave,
+    CauseKind, CriteriaSpec, Damping, HeelingCause, HeelingSpec, HullForm, HullSpec, Loading,
+    MomentShape, Scenario, Solver, Water, Wave,
 };
 use heelwave::sea_state::{Component, SeaState, SpectrumName};
 use serde_json::Value;
@@ -443,8 +444,23 @@ fn slugs_follow_github() {
 /// documented): `skip_serializing_if` fields appear only when they are `Some`.
 fn every_field_given() -> Scenario {
     Scenario {
-        hull: "dtmb5415".into(),
+        hull: "dimensions".into(),
+        hull_spec: Some(HullSpec {
+            lpp_m: 100.0,
+            beam_m: 16.0,
+            draft_m: 6.4,
+            depth_m: 9.0,
+            block_coefficient: Some(0.8),
+            displacement_t: Some(8400.0),
+            midship_coefficient: Some(0.99),
+            parallel_middle_body: 0.3,
+            form: HullForm::Parametric,
+            density_kg_m3: 1025.0,
+        }),
+        hull_lpp_m: Some(142.0),
+        hull_ap_x_m: Some(0.0),
         mesh: MeshDensity::Coarse,
+        mesh_stations: Some(41),
         loading: Loading {
             displacement_t: Some(8635.0),
             draft_m: Some(6.15),
@@ -452,6 +468,7 @@ fn every_field_given() -> Scenario {
             lcg_m: Some(70.137),
             kxx_m: Some(6.932),
             kyy_m: Some(36.802),
+            free_surface_moment_t_m: 0.0,
         },
         water: Water {
             density_kg_m3: 1025.0,
@@ -494,6 +511,16 @@ fn every_field_given() -> Scenario {
             crest_position: 0.494,
             pulse_roll_periods: 2.0,
             phase_at_g_deg: Some(180.0),
+            cause: Some(HeelingCause {
+                kind: CauseKind::CraneLift,
+                moment_kn_m: Some(1000.0),
+                weight_t: Some(50.0),
+                transverse_m: Some(5.0),
+                load_kg_m: Some(8.0),
+                load_y_m: Some(0.0),
+                boom_head_height_m: Some(25.0),
+                outreach_m: Some(12.0),
+            }),
         },
         hydrodynamics: "strip".into(),
         duration_s: 150.0,
@@ -501,6 +528,21 @@ fn every_field_given() -> Scenario {
         solver: Solver {
             rtol: 1e-4,
             atol: 1e-6,
+        },
+        criteria: CriteriaSpec {
+            downflooding_angle_deg: Some(45.0),
+            windage_area_m2: Some(1200.0),
+            windage_height_m: Some(6.0),
+            underwater_lateral_centre_depth_m: Some(3.0),
+            bilge_keel_area_m2: 40.0,
+            sharp_bilge: false,
+            service_speed_m_s: Some(15.4),
+            full_load_draught_m: Some(6.15),
+            passenger_ship: true,
+            crowding_persons: Some(300.0),
+            crowding_mass_per_person_kg: 75.0,
+            crowding_shift_m: Some(5.0),
+            second_generation: true,
         },
     }
 }
@@ -548,6 +590,8 @@ struct Row {
     path: String,
     default: String,
     range: String,
+    /// The type column (`number`, `whole number or null`, …).
+    kind: String,
 }
 
 /// The scenario table of docs/interface.md: the table whose header starts with
@@ -593,7 +637,7 @@ fn scenario_table() -> Vec<Row> {
             .position(|c| c.eq_ignore_ascii_case(name))
             .unwrap_or_else(|| panic!("the scenario table has no `{name}` column: {head:?}"))
     };
-    let (c_default, c_range) = (col("default"), col("range"));
+    let (c_default, c_range, c_type) = (col("default"), col("range"), col("type"));
     let mut rows = Vec::new();
     for (i, l) in lines.iter().enumerate().skip(h + 2) {
         if !l.trim_start().starts_with('|') {
@@ -618,6 +662,7 @@ fn scenario_table() -> Vec<Row> {
             path: first.trim_matches('`').to_string(),
             default: c[c_default].clone(),
             range: c[c_range].clone(),
+            kind: c[c_type].clone(),
         });
     }
     rows
@@ -743,7 +788,17 @@ fn values_outside_a_documented_range_are_refused_naming_the_field() {
         else {
             continue;
         };
-        let step = |b: f64| if b == 0.0 { 1e-6 } else { 1e-6 * b.abs() };
+        // Just outside the range: the next whole number for a whole-number field.
+        let whole = r.kind.starts_with("whole number");
+        let step = |b: f64| {
+            if whole {
+                1.0
+            } else if b == 0.0 {
+                1e-6
+            } else {
+                1e-6 * b.abs()
+            }
+        };
         let outside = [
             if lo_closed { lo - step(lo) } else { lo },
             if hi_closed { hi + step(hi) } else { hi },
@@ -758,7 +813,22 @@ fn values_outside_a_documented_range_are_refused_naming_the_field() {
                 "sea_state"
             };
             v.as_object_mut().expect("an object").remove(other);
-            set_path(&mut v, &r.path, Value::from(x));
+            if r.path.starts_with("hull_spec.") {
+                // A complete hull spec around the field under test.
+                set_path(&mut v, "hull", Value::from("dimensions"));
+                set_path(
+                    &mut v,
+                    "hull_spec",
+                    serde_json::json!({"lpp_m": 100, "beam_m": 16, "draft_m": 6.4, "depth_m": 9,
+                                       "block_coefficient": 0.8, "midship_coefficient": 0.99}),
+                );
+            }
+            let value = if whole {
+                Value::from(x as i64)
+            } else {
+                Value::from(x)
+            };
+            set_path(&mut v, &r.path, value);
             let result = Scenario::from_json(&v.to_string())
                 .and_then(|s| heelwave::api::resolve(&s, None).map(|_| ()));
             match result {

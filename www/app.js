@@ -17,15 +17,16 @@ import { session } from './session.js';
 import {
   FILE_OPTION, HULL_LABELS, LOADING_INPUTS, defaultUi, readForm, writeForm, restore, linkScenario, saveState,
   markAuto, setVal, setLoadedFile, resetLoading, convertWaveValue, convertHeight, convertMoment,
-  parseNumber, fmt, fmtIn,
+  parseNumber, fmt, fmtIn, isMeshFile, setMeshStations, DEFAULT_MESH_STATIONS,
 } from './form.js';
 import { KNOT } from './units.js';
 import { coreErrors, setStatus, setMsg, showNotice, message } from './messages.js';
-import { onChange, runSimulate, runSweep, cancel, probeHydro, warmUp, currentCase } from './runs.js';
+import { onChange, runSimulate, runSweep, cancel, probeHydro, warmUp, currentCase, autoRun } from './runs.js';
 import { EMPTY, drawRuns, drawSimCharts, numberBox, caseCaption } from './results.js';
 import { seriesCsv, sweepCsv, saveText } from './downloads.js';
 import { TERMS, termId, lookup } from './glossary.js';
 import { setupGuided } from './guided.js';
+import { buildOfficerFields, seedDimensions, forgetHullFields, DIMENSIONS, redrawCriteriaGz } from './officer-ui.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -100,6 +101,9 @@ async function takeFile(file) {
   try {
     const f = await readHullFile(file, session.limits.hull_file);
     useHullFile({ name: f.name, bytes: f.bytes });
+    forgetHullFields(session.base, FILE_OPTION);
+    // A mesh runs on a time-domain mesh cut from it unless the visitor picks its own.
+    if (isMeshFile(f.name)) setMeshStations(DEFAULT_MESH_STATIONS);
     const kept = state.saveHullFile(f.name, f.bytes);
     resetLoading();
     const notes = [f.note, kept ? null : `${f.name} is too large to keep in this browser: after a reload, choose it again.`].filter(Boolean);
@@ -161,10 +165,17 @@ function wire() {
     if (t.id === 'hull') {
       resetLoading();
       if (t.value !== FILE_OPTION) setMsg('hull', '');
+      forgetHullFields(session.base, t.value);
+      if (t.value === DIMENSIONS) seedDimensions(session.statics);
     }
     if (t.id === 'wave-by') convertWaveValue(t.value);
     if (t.id === 'height-by') convertHeight(t.value);
-    if (t.id === 'moment-by') convertMoment(t.value);
+    if (t.id === 'moment-by') {
+      convertMoment(t.value);
+      // The gust is the wind's: another cause goes back to a step.
+      const gust = document.querySelector('input[name="shape"][value="gust"]');
+      if (t.value !== 'wind' && gust.checked) document.querySelector('input[name="shape"][value="step"]').checked = true;
+    }
     if (t.name === 'load-by' && t.value === 'draft' && !$('draft').value && session.statics) setVal('draft', Number(session.statics.hydro.draft_m.toFixed(3)));
     if (t.type === 'radio' || t.type === 'checkbox' || t.tagName === 'SELECT') onChange(t.type === 'radio' ? t.name : t.id);
     if (t.id === 'hydro' && t.value !== 'none') probeHydro();
@@ -207,6 +218,8 @@ function wire() {
     onChange();
   });
   charts.watchResize(document.querySelector('.outputs'));
+  $('criteria-more').addEventListener('toggle', redrawCriteriaGz);
+  window.addEventListener('resize', redrawCriteriaGz);
   watchLayout();
 }
 
@@ -270,6 +283,7 @@ async function main() {
   session.ui = structuredClone(session.defaultUi);
   // The page starts in the core's default wave (the paper's ω, steepness 1/50, head sea).
   session.pageDefault = { ...structuredClone(session.schema.defaults), wave: structuredClone(session.schema.waveDefaults) };
+  buildOfficerFields();
   wire();
   setupHelp();
   setupGuided();
@@ -301,8 +315,9 @@ async function main() {
   onChange(null, { now: true });
   // The first run of the case shown, beside the statics (not after them), so the charts say
   // something as soon as they can; a moment in kN·m needs the statics' displacement first.
+  // A long case (a crafted link) waits for the visitor's yes (runs.js autoRun).
   if (currentCase().provisional) session.autoRun = true;
-  else runSimulate({ reveal: false });
+  else autoRun();
 }
 
 main().catch((e) => {

@@ -10,6 +10,8 @@ import { inRange, rangeText, getAt, setAt, deepMerge } from './schema.js';
 import { KNOT, waveUnits, convertRange, convertedRangeText } from './units.js';
 import * as charts from './charts.js';
 import * as state from './state.js';
+import { readOfficer, writeOfficer, officerVisibility, DIMENSIONS } from './officer-ui.js';
+import { isCause } from './officer.js';
 
 const $ = (id) => document.getElementById(id);
 export const FILE_OPTION = '__file__';
@@ -129,8 +131,14 @@ export function readForm() {
   const hullChoice = $('hull').value;
   const file = hullChoice === FILE_OPTION && session.loadedFile;
   set('hull', file ? session.loadedFile.name : hullChoice);
+  if (hullChoice === FILE_OPTION && !file) set('hull', session.base.hull);
   u.hullFile = file ? session.loadedFile.name : null;
   set('mesh', $('mesh').value);
+  // An imported mesh runs on the time-domain mesh chosen; other hulls keep what the case had.
+  if (file && isMeshFile(file.name)) {
+    const n = $('mesh-stations').value;
+    set('mesh_stations', n === '' ? null : Number(n));
+  }
 
   u.loadBy = radio('load-by');
   set('loading.displacement_t', u.loadBy === 'displacement' ? own('displacement', 'loading.displacement_t') : null);
@@ -185,7 +193,8 @@ export function readForm() {
   const sameShip = st && session.staticsCase && shipOf(session.staticsCase) === shipOf(s);
   const disp = getAt(s, 'loading.displacement_t') ?? (sameShip ? st.hydro.displacement_t : null);
   let mv = null;
-  if (u.momentBy === 'angle') mv = num('moment-value', 'heeling.target_dynamic_angle_deg');
+  if (isCause(u.momentBy)) mv = null;
+  else if (u.momentBy === 'angle') mv = num('moment-value', 'heeling.target_dynamic_angle_deg');
   else if (u.momentBy === 'lever') mv = num('moment-value', 'heeling.lever_m');
   else if (disp) {
     const k = disp * g;
@@ -199,7 +208,11 @@ export function readForm() {
   u.moment_kn_m = null;
   let momentDisplacement = null;
   let provisional = false;
-  if (u.momentBy === 'angle') set('heeling.target_dynamic_angle_deg', mv);
+  if (isCause(u.momentBy)) {
+    // The cause (readOfficer) gives the lever curve and wins over these: kept as the link gave them.
+    set('heeling.lever_m', session.base.heeling?.lever_m ?? null);
+    set('heeling.target_dynamic_angle_deg', session.base.heeling?.target_dynamic_angle_deg ?? null);
+  } else if (u.momentBy === 'angle') set('heeling.target_dynamic_angle_deg', mv);
   else if (u.momentBy === 'lever') set('heeling.lever_m', mv);
   else {
     u.moment_kn_m = mv;
@@ -214,6 +227,7 @@ export function readForm() {
   set('duration_s', num('duration', 'duration_s') ?? session.base.duration_s);
   set('initial_heel_deg', num('heel0', 'initial_heel_deg') ?? defaults.initial_heel_deg);
   set('hydrodynamics', $('hydro').value);
+  readOfficer(s, num, { hullChoice, by: u.momentBy, file });
 
   const sw = session.options.sweep;
   u.sweep = {
@@ -262,6 +276,31 @@ function setWaveValueFrom(omega, by) {
 }
 
 /** Offer the loaded hull file in the hull list and choose it. */
+/** True for a hull file that is a bare mesh (STL, GDF), which `mesh_stations` can cut. */
+export function isMeshFile(name) {
+  return /\.(stl|gdf)$/i.test(name || '');
+}
+
+/**
+ * Sections an imported mesh is cut into by default: 41, the stations of the coarse density
+ * (on the 49 776-facet DTMB 5415 STL, 1 914 panels within 0.5 % of the full mesh's volume,
+ * GMt and GZ at 30°; docs/interface.md).
+ */
+export const DEFAULT_MESH_STATIONS = 41;
+
+/** Show `n` (null: the file's own mesh) in the time-domain mesh select, adding it if new. */
+export function setMeshStations(n) {
+  const sel = $('mesh-stations');
+  const v = n == null ? '' : String(n);
+  if (![...sel.options].some((o) => o.value === v)) {
+    const o = document.createElement('option');
+    o.value = v;
+    o.textContent = `cut into ${v} sections`;
+    sel.append(o);
+  }
+  sel.value = v;
+}
+
 export function setLoadedFile(file) {
   session.loadedFile = file;
   const hull = $('hull');
@@ -282,7 +321,7 @@ export function writeForm(s, u, { onHullFile } = {}) {
   // Hull: a built-in, or the file this browser kept, or back to the default with a message.
   const hull = $('hull');
   const notes = [];
-  if (session.hw.builtinHulls().includes(s.hull)) {
+  if (s.hull === DIMENSIONS || session.hw.builtinHulls().includes(s.hull)) {
     hull.value = s.hull;
   } else {
     const name = ui.hullFile || s.hull;
@@ -300,6 +339,7 @@ export function writeForm(s, u, { onHullFile } = {}) {
     }
   }
   $('mesh').value = s.mesh || defaults.mesh;
+  setMeshStations(s.mesh_stations ?? null);
 
   const L = s.loading || {};
   ui.loadBy = L.displacement_t == null && L.draft_m != null ? 'draft' : 'displacement';
@@ -347,6 +387,15 @@ export function writeForm(s, u, { onHullFile } = {}) {
     $('moment-by').value = 'angle';
     setVal('moment-value', h.target_dynamic_angle_deg ?? defaults.heeling.target_dynamic_angle_deg);
   }
+  const cause = writeOfficer(s);
+  if (cause?.by === 'moment') {
+    ui.momentBy = 'moment'; ui.moment_kn_m = cause.moment ?? null;
+    $('moment-by').value = 'moment';
+    setVal('moment-value', cause.moment);
+  } else if (cause) {
+    ui.momentBy = cause.by;
+    $('moment-by').value = cause.by;
+  }
   setRadio('shape', h.shape || defaults.heeling.shape);
   setVal('pulse', h.pulse_roll_periods ?? defaults.heeling.pulse_roll_periods);
   setVal('crest', h.crest_position ?? defaults.heeling.crest_position);
@@ -372,12 +421,14 @@ export function updateVisibility() {
   $('f-displacement').hidden = draft;
   $('f-draft').hidden = !draft;
   $('wave-fields').hidden = radio('sea') === 'still';
+  officerVisibility();
   $('f-pulse').hidden = radio('shape') !== 'pulse';
+  $('f-mesh-stations').hidden = !($('hull').value === FILE_OPTION && isMeshFile(session.loadedFile?.name));
   const units = { omega: 'rad/s', period: 's', length: 'm' };
   $('wave-unit').textContent = units[$('wave-by').value];
   $('height-unit').textContent = $('height-by').value === 'height' ? 'm' : 'H/λ';
   const mu = { angle: 'deg', lever: 'm', moment: 'kN·m' };
-  $('moment-unit').textContent = mu[$('moment-by').value];
+  $('moment-unit').textContent = mu[$('moment-by').value] ?? '';
   const wasHidden = $('fig-motions').hidden;
   $('fig-motions').hidden = !$('show-motions').checked;
   if (wasHidden && !$('fig-motions').hidden) charts.redraw('chart-motions');
@@ -406,7 +457,8 @@ export function updateInfo(f) {
   const onset = phase != null ? ` · onset when the wave phase at G is ${fmt(phase, 1)}° (from the link; the crest position is not used)` : '';
   if (he) {
     $('moment-info').textContent = `lever ${fmt(he.lever_m, 3)} m · moment ${fmt(he.moment_kn_m, 0)} kN·m · `
-      + `static ${fmt(he.static_angle_deg, 1)}° · dynamic ${fmt(he.dynamic_angle_deg, 1)}° (still-water energy balance)${onset}`;
+      + `static ${fmt(he.static_angle_deg, 1)}° · dynamic ${fmt(he.dynamic_angle_deg, 1)}° (still-water energy balance)${onset}`
+      + (he.moment_cause ? ` · ${he.moment_cause}` : '');
   } else {
     $('moment-info').textContent = onset.replace(/^ · /, '');
   }

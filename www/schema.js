@@ -49,6 +49,7 @@ function nodeOf(f, prev) {
     case 'object': return { t: 'obj', nullable, fields: prev?.fields ?? {}, field: f };
     // A list of objects (`sea_state.components`): kept as given, the core checks its entries.
     case 'list': return { t: 'list', nullable, field: f };
+    case 'boolean': return { t: 'bool', nullable, field: f };
     default: throw new Error(`schema field ${f.path}: unknown kind ${f.kind}`);
   }
 }

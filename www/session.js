@@ -34,6 +34,9 @@ export const session = {
   sim: null,
   simCase: null,
   simStatics: null,
+  /** Last criteria() result of the form's loading, and the scenario it is of. */
+  criteria: null,
+  criteriaCase: null,
   /** Kept sweep runs: {name, crest_position[], dynamic_angle_deg[], …}. */
   runs: [],
   /** The last sweep with its case, for the summary. */
@@ -44,4 +47,6 @@ export const session = {
   runsStarted: 0,
   /** Run the case once when the page has loaded it. */
   autoRun: false,
+  /** The page asks whether to run a long case it opened with (runs.js autoRun). */
+  asking: false,
 };

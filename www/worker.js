@@ -24,6 +24,12 @@ function statics(scenario, gz) {
 const jobs = {
   statics: (m) => statics(m.scenario, m.gz),
   simulate: (m) => hw.simulate(m.scenario),
+  // The stability rules' verdicts on the loading (officer-ui.js's criteria card).
+  criteria: (m) => hw.criteria(m.scenario, { time_domain: false }),
+  // An imported mesh against its time-domain mesh at the same loading (runs.js compareMeshes).
+  meshComparison: (m) => hw.meshComparison(m.scenario),
+  // What a command would cost, without running it (asked before a case the visitor did not start).
+  estimate: (m) => hw.estimateCost(m.command, m.scenario, m.options ?? null),
   // Checks that the scenario's hydrodynamics can be built (the start-up, no response runs).
   probe: (m) => { hw.sweepPositions(m.scenario, [], false); return true; },
   sweepPositions: (m) => hw.sweepPositions(m.scenario, m.positions, m.full,

@@ -139,7 +139,14 @@ mod cli {
         Spectrum(Common),
         /// Ince–Strutt chart with the ship's operating point in the scenario's wave (JSON only:
         /// the chart is a grid, not columns).
-        Mathieu(Common),
+        Mathieu {
+            #[command(flatten)]
+            common: Common,
+            /// Pressure on the hull of the GM in the wave: `hydrostatic` below the local
+            /// surface, or `stretched` (the time domain's, with the Smith effect).
+            #[arg(long, default_value = "hydrostatic")]
+            pressure: String,
+        },
         /// Fit linear and quadratic roll damping to a decay record (CSV: t s, roll deg).
         DecayFit {
             /// CSV file, `-` for standard input.
@@ -172,6 +179,19 @@ mod cli {
             /// between cases with the same hull and loading: the same output, slower.
             #[arg(long)]
             no_shared_setup: bool,
+        },
+        /// Verdicts of the stability rules on the scenario's loading: IS Code 2008 Part A 2.2,
+        /// 2.3 and 3.1, and the Level 1 checks of the second generation criteria (JSON only).
+        Criteria {
+            #[command(flatten)]
+            common: Common,
+            /// Exit with status 3 when any verdict fails (the JSON is printed all the same).
+            #[arg(long)]
+            strict: bool,
+            /// Also run the weather criterion's scenario in the time domain, in still water
+            /// and in the scenario's wave.
+            #[arg(long)]
+            time_domain: bool,
         },
         /// Regenerate the shipped hull files in hulls/ from the source data in hulls/source/dtmb5415.
         MakeHulls {
@@ -407,14 +427,15 @@ mod cli {
         Ok(false)
     }
 
-    fn run(cli: Cli) -> Result<()> {
+    /// Run a command: status 0, or 3 for `criteria --strict` when a verdict fails.
+    fn run(cli: Cli) -> Result<ExitCode> {
         heelwave::budget::set_limit_s(cli.work_limit)?;
         let reader: &dyn Fn(&str) -> Result<Vec<u8>> = &heelwave::hull::read_hull_file;
         let read = Some(reader);
         // The scenario (stdin with `-`) is read before the options are checked, so a reader
         // that writes it is never cut off by an early exit.
         let scenario = |c: &Common| read_scenario(&c.scenario);
-        match cli.command {
+        let done = match cli.command {
             Command::Hydrostatics(c) => print(&api::hydrostatics(&scenario(&c)?, read)?, c.csv),
             Command::Gz {
                 common: c,
@@ -500,10 +521,14 @@ mod cli {
                 print(&api::rao(&sc, &range, time_domain, read)?, c.csv)
             }
             Command::Spectrum(c) => print(&api::spectrum(&scenario(&c)?, read)?, c.csv),
-            Command::Mathieu(c) => {
+            Command::Mathieu {
+                common: c,
+                pressure,
+            } => {
                 let sc = scenario(&c)?;
                 let csv = json_only("mathieu", c.csv)?;
-                print(&api::mathieu(&sc, read)?, csv)
+                let p = WavePressure::parse(&pressure, "--pressure")?;
+                print(&api::mathieu_with(&sc, p, read)?, csv)
             }
             Command::DecayFit { record } => {
                 let text =
@@ -521,6 +546,28 @@ mod cli {
                 let p = WavePressure::parse(&pressure, "--pressure")?;
                 print(&api::gz_wave_with(&sc, &req, p, read)?, c.csv)
             }
+            Command::Criteria {
+                common: c,
+                strict,
+                time_domain,
+            } => {
+                let sc = scenario(&c)?;
+                let csv = json_only("criteria", c.csv)?;
+                let out = api::criteria(&sc, time_domain, read)?;
+                print(&out, csv)?;
+                if strict && !out.report.all_pass {
+                    let failed: Vec<String> = out
+                        .report
+                        .rows
+                        .iter()
+                        .filter(|r| !r.pass)
+                        .map(|r| format!("{} {}", r.clause, r.quantity))
+                        .collect();
+                    eprintln!("heelwave: criteria --strict: failed: {}", failed.join("; "));
+                    return Ok(ExitCode::from(3));
+                }
+                Ok(())
+            }
             Command::Batch {
                 input,
                 threads,
@@ -528,7 +575,8 @@ mod cli {
             } => batch(input.as_deref(), threads, !no_shared_setup),
             Command::MakeHulls { data, out } => make_hulls(&data, &out),
             Command::Reproduce { out, check } => reproduce(&out, check),
-        }
+        };
+        done.map(|()| ExitCode::SUCCESS)
     }
 
     /// The lines of a JSON Lines input, each at most `cap` bytes (a longer one is skipped to
@@ -705,7 +753,7 @@ mod cli {
     pub fn main() -> ExitCode {
         let cli = Cli::parse();
         match run(cli) {
-            Ok(()) => ExitCode::SUCCESS,
+            Ok(code) => code,
             Err(e) => {
                 eprintln!("heelwave: error: {e}");
                 ExitCode::FAILURE

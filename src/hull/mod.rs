@@ -1,7 +1,8 @@
 //! Hulls: the panel mesh, the file formats it is read from (STL, WAMIT GDF, the project's own
 //! `.hull.json` sections file), the checks every mesh passes on load, the exact clipping of
-//! panels against a surface, the built-in hulls shipped in `hulls/`, and the mesh moved to
-//! body axes at G for the pressure integral (`body_mesh`).
+//! panels against a surface, the built-in hulls shipped in `hulls/`, the mesh moved to
+//! body axes at G for the pressure integral (`body_mesh`), and an imported mesh cut into a
+//! sections hull of a chosen density (`resection`).
 //! Depends on: nalgebra, serde (hull file), `error`.
 
 pub mod body_mesh;
@@ -11,6 +12,7 @@ pub mod gdf;
 pub mod mesh;
 pub mod overlap;
 pub mod parametric;
+pub mod resection;
 pub mod sections;
 pub mod stl;
 
@@ -21,7 +23,7 @@ pub use body_mesh::{BodyMesh, EdgeWeights};
 pub use builtin::read_hull_file;
 pub use builtin::{
     box_barge_default, box_barge_file, builtin_file, builtin_hull, builtin_names, dtmb5415_file,
-    dtmb5415_particulars, hull_file_cap, load_hull, wigley_default, wigley_file,
+    dtmb5415_particulars, hull_file_cap, load_hull, load_hull_with, wigley_default, wigley_file,
 };
 pub use check::{check_mesh, MeshReport};
 pub use mesh::{Mesh, Panel};
@@ -52,6 +54,8 @@ pub struct Hull {
     pub particulars: Particulars,
     /// What was checked, assumed or repaired when the hull was loaded.
     pub notes: Vec<String>,
+    /// Whether it came from a bare mesh (STL, GDF), which carries no perpendiculars.
+    pub from_mesh: bool,
 }
 
 /// Loading and roll damping a hull file may carry as its defaults (all optional).
@@ -210,7 +214,42 @@ impl Hull {
             deck_edge,
             particulars: Particulars::default(),
             notes,
+            from_mesh: true,
         }
+    }
+
+    /// Put the perpendiculars of a bare mesh where its user says: Lpp `lpp_m` (m) and the
+    /// aft perpendicular at mesh x `ap_x_m` (m), each where given (the other stays as
+    /// [`Hull::from_mesh`] took it); the note on the perpendiculars is rewritten to say which
+    /// were given and which taken from the waterline. The baseline stays where `from_mesh`
+    /// put it.
+    pub fn set_perpendiculars(&mut self, lpp_m: Option<f64>, ap_x_m: Option<f64>) {
+        if lpp_m.is_none() && ap_x_m.is_none() {
+            return;
+        }
+        let guessed = "a mesh carries no perpendiculars";
+        self.notes.retain(|n| !n.contains(guessed));
+        let said = |given: bool| {
+            if given {
+                "as given"
+            } else {
+                "from its waterline at 40 % of its height"
+            }
+        };
+        if let Some(l) = lpp_m {
+            self.lpp_m = l;
+        }
+        if let Some(x) = ap_x_m {
+            self.ap_x_m = x;
+        }
+        self.notes.push(format!(
+            "{}: Lpp {:.3} m ({}), aft perpendicular at x = {:.3} m ({})",
+            self.name,
+            self.lpp_m,
+            said(lpp_m.is_some()),
+            self.ap_x_m,
+            said(ap_x_m.is_some())
+        ));
     }
 
     /// Height of the mesh above the baseline (m): the highest vertex.

@@ -10,6 +10,8 @@
 //!   pressure integral;
 //! - [`excitation`]: the sea as the time-domain model meets it: ramp, and the linear
 //!   diffraction force of each component at its own encounter frequency;
+//! - [`strip`]: the sea at one instant as piecewise Chebyshev series along the hull's strip of
+//!   X, the fast evaluation of the pressure integral's many points;
 //! - [`loads`]: the pressure integral in the irregular sea arranged for speed (batched);
 //! - [`radiation_memory`]: the Cummins form of the radiation forces: A∞ (Ogilvie), the
 //!   retardation function K(t) and a fitted stable, passive state-space model of the memory;
@@ -26,6 +28,7 @@ pub mod loads;
 pub mod radiation_memory;
 pub mod spectrum;
 pub mod statistics;
+pub mod strip;
 
 pub use irregular::{IrregularSea, SeaInstant};
 pub use radiation_memory::{MemoryFit, MemoryModel};

@@ -6,9 +6,9 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
-import { fileURLToPath, pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
+import { fileURLToPath } from 'node:url';
 import { serve } from './serve.mjs';
+import { launchChromium, loadModule } from './harness.mjs';
 import { everyFieldCases } from '../js/core.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -19,17 +19,10 @@ const CHARTS = ['chart-roll', 'chart-motions', 'chart-sweep', 'chart-gz', 'chart
 let server, browser, hw;
 
 before(async () => {
-  const wasm = path.join(www, 'pkg/heelwave_bg.wasm');
-  assert.ok(fs.existsSync(wasm), 'build the wasm first (scripts/build-wasm.sh)');
-  hw = await import(pathToFileURL(path.join(www, 'pkg/heelwave.js')).href);
-  await hw.default({ module_or_path: fs.readFileSync(wasm) });
+  hw = await loadModule(path.join(www, 'pkg'));
   fs.mkdirSync(shots, { recursive: true });
   server = await serve(www);
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-  });
+  browser = await launchChromium();
 });
 
 after(async () => {
@@ -327,6 +320,60 @@ function assertClose(a, b, at = 'scenario') {
   assert.equal(a, b, at);
 }
 
+test('a crafted heavy link does not start a run: the page asks first, and runs only on yes', { timeout: 90000 }, async () => {
+  // Two hours of simulated time at a tight tolerance: about 13 s of the reference core
+  // (estimateCost), within the core's limit, so the core alone would run it.
+  const heavy = {
+    wave: { omega_rad_s: 0.6283, steepness: 0.02, height_m: null, heading_deg: 180 },
+    duration_s: 7200, solver: { rtol: 1e-8, atol: 1e-6 },
+  };
+  const est = hw.estimateCost('simulate', heavy, null);
+  assert.ok(est.within_limit && est.seconds > 5, `a heavy case within the limit: ${est.seconds} s`);
+  const { page, done } = await openPage({ url: `${server.url}#s=${encodeURIComponent(JSON.stringify(heavy))}` });
+  await page.waitForSelector('#ask-run', { state: 'visible', timeout: 30000 });
+  const ask = await page.textContent('#ask-run-text');
+  const m = ask.match(/^This case will take about (\d+) s of computing; run it\?$/);
+  assert.ok(m, ask);
+  // The figure is the core's estimate in this page's (WebAssembly) time.
+  assert.ok(Math.abs(Number(m[1]) - est.seconds * 1.3) <= 1, `${m[1]} s vs ${est.seconds} s × 1.3`);
+  assert.match(await page.textContent('#ask-run-why'), /7,200 s of simulated time, a solver tolerance of 1e-8/);
+  // Nothing runs meanwhile: the statics are drawn, no simulation starts.
+  await page.waitForFunction(() => /^Not run yet/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
+  await page.waitForTimeout(1500);
+  assert.match(await status(page), /^Not run yet: this case is long/);
+  assert.equal(await page.isEnabled('#run-simulate'), true, 'not busy');
+  assert.equal(await page.isHidden('#progress-box'), true);
+  assert.equal(await page.isVisible('#results-empty'), true, 'no result shown');
+  // "Not now" leaves it unrun; a later yes (Run simulation) runs it, and Cancel stops it.
+  await page.click('#ask-run-no');
+  assert.equal(await page.isHidden('#ask-run'), true);
+  assert.match(await status(page), /^Not run\. /);
+  await page.waitForTimeout(500);
+  assert.equal(await page.isEnabled('#run-simulate'), true);
+  await page.click('#run-simulate');
+  await waitStatus(page, 'Simulating', 5000);
+  await page.click('#cancel');
+  await waitStatus(page, 'Simulation cancelled', 5000);
+  // The same link, answered yes: the run starts at once.
+  await page.goto('about:blank');
+  await page.goto(`${server.url}#s=${encodeURIComponent(JSON.stringify(heavy))}`);
+  await page.waitForSelector('#ask-run', { state: 'visible', timeout: 30000 });
+  await page.click('#ask-run-yes');
+  assert.equal(await page.isHidden('#ask-run'), true);
+  await waitStatus(page, 'Simulating', 5000);
+  await page.click('#cancel');
+  await waitStatus(page, 'Simulation cancelled', 5000);
+  await done();
+});
+
+test('a light link still runs at once, without a question', { timeout: 60000 }, async () => {
+  const light = { wave: { omega_rad_s: 0.6283, steepness: 0.02, height_m: null, heading_deg: 180 }, duration_s: 40 };
+  const { page, done } = await openPage({ url: `${server.url}#s=${encodeURIComponent(JSON.stringify(light))}` });
+  await waitStatus(page, 'Simulation done');
+  assert.equal(await page.isHidden('#ask-run'), true);
+  await done();
+});
+
 test('every field of the core\'s schema survives a link through the form (phase_at_g_deg too)', { timeout: 120000 }, async () => {
   const cases = everyFieldCases(hw.schema().fields);
   for (const [k, s] of cases.entries()) {
@@ -452,7 +499,8 @@ test('a moment in kN·m stays what was typed when the hull changes, and the leve
   await page.waitForFunction(() => /^Ready/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
   await page.waitForTimeout(800);
   hw.registerHullFile('box.stl', box);
-  const disp = hw.hydrostatics({ hull: 'box.stl' }).displacement_t;
+  // The ship the page floats: the box cut into its time-domain mesh (mesh_stations).
+  const disp = hw.hydrostatics({ hull: 'box.stl', mesh_stations: scenarioOf(page.url()).mesh_stations }).displacement_t;
   assert.equal(await page.inputValue('#moment-value'), '30000');
   const info = await page.textContent('#moment-info');
   assert.match(info, /moment 30,000 kN·m/, info);
@@ -730,6 +778,41 @@ test('hull files: a binary STL is read as bytes and floated; an oversized file i
   await done();
 });
 
+test('a big imported mesh runs on a time-domain mesh cut from it; the page shows its panels and what it changes', { timeout: 180000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  const stl = fs.readFileSync(path.join(here, '../../hulls/source/dtmb5415/dtmb5415_iges_fullscale_L142.0.stl'));
+  await page.setInputFiles('#hull-file', { name: 'dtmb.stl', mimeType: 'application/octet-stream', buffer: stl });
+  // Cut into 41 sections by default: a coarse mesh of under 3 000 panels, said by the field.
+  await page.waitForFunction(() => /dtmb\.stl/.test(document.getElementById('hull-name').textContent), null, { timeout: 60000 });
+  assert.equal(await page.isVisible('#f-mesh-stations'), true);
+  assert.equal(await page.inputValue('#mesh-stations'), '41');
+  const panels = Number((await page.textContent('#hull-name')).match(/([\d,]+) panels/)[1].replace(/,/g, ''));
+  assert.ok(panels > 1000 && panels < 3000, `${panels} panels`);
+  assert.equal(scenarioOf(page.url()).mesh_stations, 41);
+  // The difference it makes, against the full mesh at this loading, computed by the core.
+  await page.waitForFunction(() => /Against the full mesh/.test(document.getElementById('mesh-stations-info').textContent), null, { timeout: 90000 });
+  const info = await page.textContent('#mesh-stations-info');
+  assert.match(info, new RegExp(`^${panels.toLocaleString('en-GB')} panels cut from the file’s 49,776 \\(41 sections, coarse density\\)`), info);
+  for (const what of ['enclosed volume', 'draft', 'GMt', 'GZ at 30°']) assert.ok(info.includes(what), `${what}: ${info}`);
+  const gm = [...info.matchAll(/GMt [+−]([\d.]+) %/g)].map((m) => Number(m[1]));
+  assert.ok(gm.length === 1 && gm[0] < 1, info);
+  await page.locator('#fs-ship').screenshot({ path: path.join(shots, 'mesh-stations.png') });
+  // It simulates on the cut mesh.
+  await page.fill('#duration', '20');
+  await page.click('#run-simulate');
+  await waitStatus(page, 'Simulation done', 90000);
+  // The file's own mesh on request: every facet, and the field says what that costs.
+  await page.selectOption('#mesh-stations', '');
+  await page.waitForFunction(() => /49776 panels|49,776 panels/.test(document.getElementById('hull-name').textContent), null, { timeout: 90000 });
+  assert.match(await page.textContent('#mesh-stations-info'), /every one in every time step/);
+  assert.equal(scenarioOf(page.url()).mesh_stations, null);
+  // A built-in hull hides the field.
+  await page.selectOption('#hull', 'dtmb5415');
+  assert.equal(await page.isHidden('#f-mesh-stations'), true);
+  await done();
+});
+
 test('phone-sized screen: one column, no sideways scrolling, readable charts', { timeout: 90000 }, async () => {
   const { page, done } = await openPage({ viewport: { width: 390, height: 844 }, scale: 2 });
   await waitStatus(page, 'Simulation done');
@@ -833,6 +916,9 @@ test('analyses: GM in waves, roll spectrum, Mathieu chart and decay fit', { time
   const verdict = await page.textContent('#mathieu-verdict');
   assert.ok(verdict.includes(refM.operating_point.verdict), verdict);
   assert.match(verdict, /^The ship is (stable|parametrically unstable)/);
+  // It says which GM in the wave it stands on (issue 18 item 11).
+  assert.equal(refM.pressure, 'hydrostatic');
+  assert.match(verdict, /GM in the wave is taken with the hydrostatic pressure below the local wave surface/);
   const delta = await boxNumber(page, 'mathieu-numbers', 'δ');
   assert.ok(Math.abs(delta - refM.operating_point.delta) < 0.00006, `δ ${delta}`);
   assert.ok(await nonBlankPixels(page, 'chart-mathieu') > 8000, 'Mathieu chart drawn');
