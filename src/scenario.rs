@@ -681,10 +681,16 @@ impl Scenario {
                 } else {
                     spec.choices.to_vec()
                 };
+                let items = if spec.kind == schema::Kind::List {
+                    list_items(spec.path)
+                } else {
+                    Vec::new()
+                };
                 schema::Field {
                     spec: *spec,
                     choices,
                     default,
+                    items,
                 }
             })
             .collect()
@@ -797,6 +803,44 @@ impl Scenario {
         }
         Ok(())
     }
+}
+
+/// The fields of one entry of the list field at `path`, as `Scenario::schema` exports them
+/// in its `items`: paths relative to the entry, defaults from serde's (null where the entry
+/// must give the field).
+fn list_items(path: &str) -> Vec<schema::Field> {
+    if path != schema::SEA_COMPONENTS.path {
+        return Vec::new();
+    }
+    // The entry with only what it must give: what serde fills in is the default.
+    let given = serde_json::json!({"amplitude_m": 0.0, "omega_rad_s": 1.0});
+    let filled = serde_json::from_value::<crate::sea_state::Component>(given.clone())
+        .ok()
+        .and_then(|c| serde_json::to_value(c).ok())
+        .unwrap_or_default();
+    schema::SEA_COMPONENT_FIELDS
+        .iter()
+        .map(|item| {
+            let name = item
+                .path
+                .rsplit_once("[].")
+                .map_or(item.path, |(_, name)| name);
+            let default = if given.get(name).is_some() {
+                serde_json::Value::Null
+            } else {
+                value_at(&filled, name)
+            };
+            schema::Field {
+                spec: schema::FieldSpec {
+                    path: name,
+                    ..*item
+                },
+                choices: Vec::new(),
+                default,
+                items: Vec::new(),
+            }
+        })
+        .collect()
 }
 
 /// The value at a dotted path of a JSON document (null where absent).
@@ -912,6 +956,37 @@ mod schema_tests {
         assert_eq!(get("heeling.phase_at_g_deg"), serde_json::Value::Null);
         assert_eq!(get("hull"), serde_json::json!("dtmb5415"));
         assert!(f[0].choices.contains(&"box_barge"));
+    }
+
+    #[test]
+    fn a_list_exports_the_fields_of_its_entries() {
+        let f = Scenario::schema();
+        let list = f
+            .iter()
+            .find(|x| x.spec.path == "sea_state.components")
+            .unwrap();
+        let items: Vec<_> = list
+            .items
+            .iter()
+            .map(|i| (i.spec.path, i.spec.unit, i.default.clone()))
+            .collect();
+        assert_eq!(
+            items,
+            [
+                ("amplitude_m", "m", serde_json::Value::Null),
+                ("omega_rad_s", "rad/s", serde_json::Value::Null),
+                ("phase_deg", "deg", serde_json::json!(0.0)),
+            ]
+        );
+        // The entries' ranges are the ones the check of a scenario uses.
+        assert_eq!(list.items[0].spec.max, crate::schema::SEA_AMPLITUDE.max);
+        assert!(f
+            .iter()
+            .filter(|x| x.spec.kind != Kind::List)
+            .all(|x| x.items.is_empty()));
+        let json = serde_json::to_value(list).unwrap();
+        assert_eq!(json["items"][1]["path"], "omega_rad_s");
+        assert!(serde_json::to_value(&f[0]).unwrap().get("items").is_none());
     }
 
     #[test]

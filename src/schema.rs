@@ -25,7 +25,7 @@ pub enum Kind {
     /// A group of fields that may be absent as a whole (`wave`: still water without it).
     Object,
     /// A list of objects (`sea_state.components`); its entries' fields are in the
-    /// description.
+    /// description and, as fields of their own, in the exported field's `items`.
     List,
     /// `true` or `false`.
     Boolean,
@@ -389,6 +389,8 @@ pub const SEA_PHASE: FieldSpec = number(
     false,
     "phase of an explicit component",
 );
+/// The fields of one entry of `sea_state.components`, in the order of the schema.
+pub const SEA_COMPONENT_FIELDS: &[FieldSpec] = &[SEA_AMPLITUDE, SEA_OMEGA, SEA_PHASE];
 /// `sea_state.component_count`.
 pub const COMPONENT_COUNT: FieldSpec = number(
     "sea_state.component_count",
@@ -998,4 +1000,9 @@ pub struct Field {
     /// The default: the value of `Scenario::default()` (for the fields of `wave`, of the
     /// wave a scenario gets when it gives `wave` without them); null when absent by default.
     pub default: serde_json::Value,
+    /// For a list, the fields of one entry, their paths relative to the entry
+    /// (`amplitude_m`) and their defaults null where the entry must give them (not exported
+    /// for other kinds).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub items: Vec<Field>,
 }

@@ -306,8 +306,8 @@ pub fn default_scenario() -> Result<JsValue, JsValue> {
 
 /// `schema()`: every scenario field with its path, kind, unit, range (`min`/`max` as
 /// `{value, exclusive}` or null), whether it may be absent, its choices, default and a
-/// one-line description (`Scenario::schema`), as `{fields: [...]}`: what the page builds its
-/// form, its links and its checks from.
+/// one-line description (`Scenario::schema`; a list adds `items`, the fields of one entry),
+/// as `{fields: [...]}`: what the page builds its form, its links and its checks from.
 #[wasm_bindgen]
 pub fn schema() -> Result<JsValue, JsValue> {
     #[derive(serde::Serialize)]

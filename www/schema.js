@@ -47,8 +47,14 @@ function nodeOf(f, prev) {
     case 'text': return { t: 'str', nullable, max: LINK_TEXT_MAX, field: f };
     case 'choice': return { t: 'enum', nullable, values: f.choices, field: f };
     case 'object': return { t: 'obj', nullable, fields: prev?.fields ?? {}, field: f };
-    // A list of objects (`sea_state.components`): kept as given, the core checks its entries.
-    case 'list': return { t: 'list', nullable, field: f };
+    // A list of objects (`sea_state.components`): each entry is checked against the core's
+    // `items` (the entry's own fields, in range; one the entry must give has a null default).
+    case 'list': {
+      const items = {};
+      for (const it of f.items ?? []) items[it.path] = nodeOf(it);
+      const required = (f.items ?? []).filter((it) => !it.optional && it.default === null).map((it) => it.path);
+      return { t: 'list', nullable, field: f, items, required };
+    }
     case 'boolean': return { t: 'bool', nullable, field: f };
     default: throw new Error(`schema field ${f.path}: unknown kind ${f.kind}`);
   }
@@ -92,6 +98,9 @@ export function rangeText(f, unit = f.unit) {
 }
 
 /** Whether `v` is inside the field's range (finite, and within min and max). */
+/** The most entries a list in a link may have (the core's own limit is `sea_state.components`'). */
+export const LIST_MAX = 2000;
+
 export function inRange(f, v) {
   if (typeof v !== 'number' || !Number.isFinite(v)) return false;
   if (f.min && (f.min.exclusive ? !(v > f.min.value) : !(v >= f.min.value))) return false;
@@ -120,9 +129,18 @@ export function clean(value, node, path, notes) {
     case 'str':
       if (typeof value === 'string' && value.length <= node.max) return value;
       notes.push(`${at}: not a short text, ignored`); return undefined;
-    case 'list':
-      if (Array.isArray(value) && value.length <= 2000 && value.every((e) => e !== null && typeof e === 'object' && !Array.isArray(e))) return structuredClone(value);
-      notes.push(`${at}: not a list of objects, ignored`); return undefined;
+    case 'list': {
+      if (!Array.isArray(value) || value.length > LIST_MAX) { notes.push(`${at}: not a list of at most ${LIST_MAX} entries, ignored`); return undefined; }
+      const out = [];
+      value.forEach((e, i) => {
+        const entry = clean(e, { t: 'obj', nullable: false, fields: node.items }, `${at}[${i}]`, notes);
+        if (entry === undefined) return;
+        const missing = node.required.filter((k) => typeof entry[k] !== 'number');
+        if (missing.length) { notes.push(`${at}[${i}]: no ${missing.join(', ')}, entry ignored`); return; }
+        out.push(entry);
+      });
+      return out;
+    }
     case 'enum':
       if (node.values.includes(value)) return value;
       notes.push(`${at}: must be one of ${node.values.join(', ')}, ignored`); return undefined;

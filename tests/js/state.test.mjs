@@ -73,6 +73,13 @@ function conforms(v, node, path = '') {
     case 'bool': assert.equal(typeof v, 'boolean', path); return;
     case 'str': assert.equal(typeof v, 'string', path); assert.ok(v.length <= node.max, path); return;
     case 'enum': assert.ok(node.values.includes(v), `${path} = ${v}`); return;
+    case 'list':
+      assert.ok(Array.isArray(v), path);
+      v.forEach((e, i) => {
+        conforms(e, { t: 'obj', nullable: false, fields: node.items }, `${path}[${i}]`);
+        for (const k of node.required) assert.equal(typeof e[k], 'number', `${path}[${i}].${k}`);
+      });
+      return;
     case 'obj':
       assert.equal(typeof v, 'object', path);
       assert.ok(!Array.isArray(v), path);
