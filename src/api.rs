@@ -860,7 +860,26 @@ pub fn probability(
         .iter()
         .map(|d| d.to_radians())
         .collect();
-    let thresholds = dp::thresholds(&case, request.downflooding_deg.map(f64::to_radians), &extra);
+    // The downflooding threshold: the request's when given, else the scenario's
+    // `criteria.downflooding_angle_deg` (the one `simulate` and `criteria` use), else none.
+    let (downflooding, downflooding_source) = match (request.downflooding_deg, case.downflooding) {
+        (Some(d), _) => (Some(d.to_radians()), "option"),
+        (None, Some(d)) => (Some(d), "scenario"),
+        (None, None) => (None, "none"),
+    };
+    let mut notes = case.notes.clone();
+    match (request.downflooding_deg, case.downflooding) {
+        (Some(d), Some(s)) if (d.to_radians() - s).abs() > 1e-12 => notes.push(format!(
+            "downflooding threshold {}° from the option, not the scenario's criteria.downflooding_angle_deg {}°",
+            crate::error::shown_number(d),
+            crate::error::shown_number(s.to_degrees())
+        )),
+        (None, None) => notes.push(
+            "no downflooding threshold: give criteria.downflooding_angle_deg in the scenario (or the downflooding_deg option)".into(),
+        ),
+        _ => {}
+    }
+    let thresholds = dp::thresholds(&case, downflooding, &extra);
     let plan = dp::OnsetPlan {
         onsets: request.onsets,
         record_s: request.record_s,
@@ -914,7 +933,9 @@ pub fn probability(
         sea_state: sea_out(&inputs, &case),
         hydrodynamics: case.hydro.method.clone(),
         stats: p.stats.into(),
-        notes: case.notes.clone(),
+        downflooding_angle_deg: downflooding.map(f64::to_degrees),
+        downflooding_source: downflooding_source.into(),
+        notes,
     })
 }
 

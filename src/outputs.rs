@@ -768,6 +768,12 @@ pub struct ProbabilityOut {
     pub hydrodynamics: String,
     /// Integrator statistics.
     pub stats: StatsOut,
+    /// The downflooding threshold used (deg); null when neither the option nor the scenario
+    /// gave one.
+    pub downflooding_angle_deg: Option<f64>,
+    /// Where it came from: `option` (the request's `downflooding_deg`, CLI
+    /// `--downflooding`), `scenario` (`criteria.downflooding_angle_deg`) or `none`.
+    pub downflooding_source: String,
     /// What was assumed or left out.
     pub notes: Vec<String>,
 }

@@ -220,7 +220,8 @@ pub struct ProbabilityRequest {
     pub record_s: f64,
     /// Thresholds besides 30°, 40°, deck edge and vanishing angle (deg, 0 to 180).
     pub thresholds_deg: Vec<f64>,
-    /// Downflooding angle (deg), a threshold when given.
+    /// Downflooding angle (deg), a threshold; when not given, the scenario's
+    /// `criteria.downflooding_angle_deg` is used if it has one.
     pub downflooding_deg: Option<f64>,
     /// Confidence level of the intervals (0.5 to 0.999).
     pub confidence: f64,

@@ -234,8 +234,9 @@ pub fn sweep(
 /// `probability(scenario, options, onProgress)`: in the scenario's irregular sea, the
 /// dynamic angle of the moment switched on at random instants and the probability of
 /// exceeding each threshold (`api::probability`); options `{onsets, seeds, record_s,
-/// thresholds_deg, downflooding_deg, confidence}`; `onProgress(done, total)` after each
-/// onset when given.
+/// thresholds_deg, downflooding_deg, confidence}` (`downflooding_deg` null: the scenario's
+/// `criteria.downflooding_angle_deg`, the output's `downflooding_source` says which);
+/// `onProgress(done, total)` after each onset when given.
 #[wasm_bindgen]
 pub fn probability(
     scenario: JsValue,

@@ -282,3 +282,64 @@ fn the_statistics_commands_check_their_options_and_need_a_sea() {
         .to_string();
     assert!(e.contains("too much work") && e.contains("--onsets"), "{e}");
 }
+
+/// The downflooding threshold: the option's when given, else the scenario's
+/// `criteria.downflooding_angle_deg`, else none; the output says which, and the count of
+/// exceedances is of the angle it says.
+#[test]
+fn probability_takes_the_downflooding_angle_from_the_scenario_unless_the_option_gives_one() {
+    let sea = SMALL.replace("HS", "2");
+    let with_criteria = scenario(&sea.replace(
+        r#""heeling""#,
+        r#""criteria":{"downflooding_angle_deg":33},"heeling""#,
+    ));
+    let req = api::ProbabilityRequest {
+        onsets: 2,
+        seeds: 1,
+        record_s: 20.0,
+        ..Default::default()
+    };
+    let threshold = |p: &heelwave::outputs::ProbabilityOut| {
+        p.exceedance
+            .iter()
+            .find(|e| e.name == "downflooding")
+            .map(|e| e.threshold_deg)
+    };
+    let from_scenario = api::probability(&with_criteria, &req, None, &mut |_, _| {}).unwrap();
+    assert_eq!(from_scenario.downflooding_source, "scenario");
+    assert_eq!(from_scenario.downflooding_angle_deg, Some(33.0));
+    assert!((threshold(&from_scenario).unwrap() - 33.0).abs() < 1e-12);
+
+    let with_option = api::ProbabilityRequest {
+        downflooding_deg: Some(27.0),
+        ..req.clone()
+    };
+    let from_option = api::probability(&with_criteria, &with_option, None, &mut |_, _| {}).unwrap();
+    assert_eq!(from_option.downflooding_source, "option");
+    assert!((threshold(&from_option).unwrap() - 27.0).abs() < 1e-12);
+    assert!(
+        from_option
+            .notes
+            .iter()
+            .any(|n| n.contains("from the option")),
+        "{:?}",
+        from_option.notes
+    );
+    // Same sea, same seed: the samples are the same, only the threshold moved.
+    assert_eq!(
+        from_option.dynamic_angle_deg,
+        from_scenario.dynamic_angle_deg
+    );
+
+    let none = api::probability(&scenario(&sea), &req, None, &mut |_, _| {}).unwrap();
+    assert_eq!(none.downflooding_source, "none");
+    assert_eq!(none.downflooding_angle_deg, None);
+    assert_eq!(threshold(&none), None);
+    assert!(
+        none.notes
+            .iter()
+            .any(|n| n.contains("criteria.downflooding_angle_deg")),
+        "{:?}",
+        none.notes
+    );
+}

@@ -74,7 +74,8 @@ mod cli {
             /// A further threshold (deg); repeat for more.
             #[arg(long)]
             threshold: Vec<f64>,
-            /// Downflooding angle (deg), a threshold when given.
+            /// Downflooding angle (deg), a threshold; default: the scenario's
+            /// criteria.downflooding_angle_deg, if given.
             #[arg(long)]
             downflooding: Option<f64>,
             /// Confidence level of the intervals.
