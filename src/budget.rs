@@ -14,6 +14,8 @@
 //!   without added mass, so shorter than the real ones, and the encounter period), times
 //!   (tolerance of the defaults / the scenario's tolerance)^(1/5), the step-size law of the
 //!   fifth-order integrator; the periods come from the upright hydrostatics;
+//! - in an irregular sea, each of those integrals costs [`IRREGULAR_BASE`] + … times a
+//!   regular wave's (the sea's components and the strip expansion's panels);
 //! - 2D section solves of strip theory, [`STRIP_SOLVE_SECONDS`] each, one per strip and
 //!   frequency.
 //!
@@ -52,10 +54,24 @@ pub const BALANCE_INTEGRALS: f64 = 15.0;
 /// Default work limit (s on the reference core): what a user waits for without wondering
 /// whether the tool hangs. A default simulate costs about 0.3 s, a default sweep 2 s.
 pub const DEFAULT_LIMIT_S: f64 = 60.0;
-/// Cost of a pressure integral in an irregular sea relative to a regular one, per component:
-/// the batched integral with 200 components measured 20.6–22 times the regular-wave one
-/// (`BENCHMARKS.md`, irregular sea), about 1 + 0.1 per component.
-pub const IRREGULAR_COST_PER_COMPONENT: f64 = 0.1;
+/// Cost of the sea work of one right-hand side in an irregular sea (the instant's N
+/// sin_cos and the batched integral, `sea::loads::irregular_loads`) relative to the
+/// regular-wave integral: `IRREGULAR_BASE + IRREGULAR_PER_PANEL·P + IRREGULAR_PER_COMPONENT_PANEL·N·P`
+/// with N components and P panels of the Chebyshev strip expansion (`sea::strip`: the hull's
+/// length over 2a, a = min(3/k_max, 20 m)). Why this form: the per-point work (the
+/// elevation and head series, some 20–35 terms whatever N) is the fixed part; the series'
+/// coefficients are dot products over the components, order × N per panel, the N·P part;
+/// the per-panel set-up the P part. Least squares (relative) over 21 points, coarse DTMB 5415,
+/// JONSWAP Hs 4 m, γ 3.3, octave layout, Tp 6, 10 and 14 s × N = 1 … 800
+/// (`cargo run --release --example sea_rhs_ratio -- scan`, least times of 60 rounds,
+/// 2026-12-17, `BENCHMARKS.md`): within 0.66–1.35 of every measured ratio; e.g. Tp 10 s,
+/// 200 components, P = 9: 4.8 measured, 5.1 priced (the old 1 + 0.1 N, from the Horner-sum
+/// integral's 21×, priced it 21).
+pub const IRREGULAR_BASE: f64 = 2.3;
+/// Per panel of the strip expansion: see [`IRREGULAR_BASE`].
+pub const IRREGULAR_PER_PANEL: f64 = 0.16;
+/// Per component and panel of the strip expansion: see [`IRREGULAR_BASE`].
+pub const IRREGULAR_PER_COMPONENT_PANEL: f64 = 7.7e-4;
 
 /// Most crest positions of a sweep or gm-wave, and most frequencies, ever listed (the budget
 /// refuses most such requests well before; this bounds the list itself).
@@ -197,13 +213,17 @@ fn encounter_period(inputs: &Inputs) -> Option<f64> {
     (we >= crate::simulation::MIN_ENCOUNTER_FREQUENCY).then(|| 2.0 * PI / we)
 }
 
-/// Simulated time (s) of the shared start-up: ramp and settling (six encounter periods) and
-/// the onset window (1.25 more), or the still-water lead.
 /// The cost of one right-hand side in the scenario's sea relative to a regular wave (1
 /// without an irregular sea).
 fn sea_factor(inputs: &Inputs) -> f64 {
     inputs.sea.as_ref().map_or(1.0, |s| {
-        1.0 + IRREGULAR_COST_PER_COMPONENT * s.sea.components.components.len() as f64
+        let c = &s.sea.components.components;
+        let k_max = c.iter().map(|c| c.k).fold(0.0, f64::max);
+        let (lo, hi) = inputs.ship.hull.mesh.bounds();
+        let panels = crate::sea::strip::panel_count(k_max, hi.x - lo.x) as f64;
+        IRREGULAR_BASE
+            + IRREGULAR_PER_PANEL * panels
+            + IRREGULAR_PER_COMPONENT_PANEL * c.len() as f64 * panels
     })
 }
 
@@ -221,6 +241,8 @@ fn sea_frequencies(inputs: &Inputs) -> usize {
     })
 }
 
+/// Simulated time (s) of the shared start-up: ramp and settling (six encounter periods) and
+/// the onset window (1.25 more), or the still-water lead.
 fn startup_s(te: Option<f64>) -> f64 {
     use crate::simulation::{RAMP_PERIODS, SETTLE_PERIODS, STILL_WATER_LEAD_S};
     match te {

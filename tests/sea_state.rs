@@ -343,3 +343,56 @@ fn probability_takes_the_downflooding_angle_from_the_scenario_unless_the_option_
         none.notes
     );
 }
+
+/// The work budget prices an irregular sea's pressure integral by its components N and the
+/// panels P of the strip expansion (`budget::IRREGULAR_BASE` …, measured in BENCHMARKS.md):
+/// the P it counts is the one the integral makes, and the factor over a regular wave of the
+/// same run is the priced one (about 5 for 200 components at Tp 10 s, not the 21 of the
+/// old Horner-sum price).
+#[test]
+fn the_budget_prices_an_irregular_sea_by_its_components_and_the_strip_panels() {
+    use heelwave::budget::{IRREGULAR_BASE, IRREGULAR_PER_COMPONENT_PANEL, IRREGULAR_PER_PANEL};
+    let sea = scenario(
+        r#"{"sea_state":{"hs_m":4,"tp_s":10,"gamma":3.3,"component_count":200,"seed":1},"duration_s":600}"#,
+    );
+    let inputs = heelwave::resolve::resolve(&sea, None).unwrap();
+    let s = inputs.sea.as_ref().unwrap();
+    // The panels the integral makes at the equilibrium.
+    let pose = heelwave::hydrostatics::equilibrium(&inputs.ship, 0.0).unwrap();
+    let mut ws = heelwave::sea::loads::IrregularWorkspace::default();
+    let inst = s.sea.at(300.0, 0.0);
+    let g = inputs.ship.rho * inputs.ship.g;
+    heelwave::sea::loads::irregular_loads(&inputs.ship.body, &pose, &inst, g, &mut ws);
+    let (used, (panels, _, _)) = ws.last_evaluation();
+    assert!(used);
+    let k_max = s
+        .sea
+        .components
+        .components
+        .iter()
+        .map(|c| c.k)
+        .fold(0.0, f64::max);
+    let (lo, hi) = inputs.ship.hull.mesh.bounds();
+    let counted = heelwave::sea::strip::panel_count(k_max, hi.x - lo.x);
+    assert!(
+        counted.abs_diff(panels) <= 1,
+        "budget counts {counted} panels, the integral made {panels}"
+    );
+    let priced = IRREGULAR_BASE
+        + IRREGULAR_PER_PANEL * counted as f64
+        + IRREGULAR_PER_COMPONENT_PANEL * 200.0 * counted as f64;
+    assert!((3.0..7.0).contains(&priced), "{priced}");
+    // The estimate of the run against the same run in the sea's representative regular wave.
+    let regular = scenario(r#"{"wave":{"omega_rad_s":0.6283,"height_m":4},"duration_s":600}"#);
+    let null = serde_json::Value::Null;
+    let a = api::estimate("simulate", &sea, &null, None).unwrap();
+    let b = api::estimate("simulate", &regular, &null, None).unwrap();
+    let stability = heelwave::budget::STABILITY_INTEGRALS;
+    let factor = (a.pressure_integrals - stability) / a.evaluations;
+    assert!((factor / priced - 1.0).abs() < 1e-9, "{factor} vs {priced}");
+    assert!(((b.pressure_integrals - stability) / b.evaluations - 1.0).abs() < 1e-9);
+    eprintln!(
+        "200 components, Tp 10 s: {counted} panels, priced {priced:.2}× a regular wave; estimates {:.2} s (sea) and {:.2} s (regular wave)",
+        a.seconds, b.seconds
+    );
+}

@@ -53,6 +53,22 @@ const PANEL_KAPPA: f64 = 3.0;
 /// Panels are not made longer than this (m), whatever the wave lengths.
 const MAX_HALF_WIDTH: f64 = 20.0;
 
+/// Panel half-width a (m) for a sea whose largest wave number is `k_max` (rad/m):
+/// κ_max = k_max a = [`PANEL_KAPPA`], at most [`MAX_HALF_WIDTH`].
+pub fn panel_half_width(k_max: f64) -> f64 {
+    if k_max > 0.0 {
+        (PANEL_KAPPA / k_max).min(MAX_HALF_WIDTH)
+    } else {
+        MAX_HALF_WIDTH
+    }
+}
+
+/// Panels the expansion makes over a strip `length` m long for a sea whose largest wave
+/// number is `k_max` (rad/m) (the work budget prices the integral by it).
+pub fn panel_count(k_max: f64, length: f64) -> usize {
+    ((length.max(0.0) / (2.0 * panel_half_width(k_max))).ceil() as usize).max(1)
+}
+
 /// Points evaluated together.
 const LANES: usize = 4;
 /// Bands of |Im τ| with their own (lower) head order.
@@ -428,11 +444,7 @@ impl StripExpansion {
             }
         }
         self.k_max = self.k.iter().copied().fold(0.0, f64::max);
-        self.half = if self.k_max > 0.0 {
-            (PANEL_KAPPA / self.k_max).min(MAX_HALF_WIDTH)
-        } else {
-            MAX_HALF_WIDTH
-        };
+        self.half = panel_half_width(self.k_max);
         self.step_re.clear();
         self.step_im.clear();
         for &k in &self.k {
