@@ -1,7 +1,7 @@
 //! Same seed, same sea, natively and in WebAssembly (issue 16): the phases of a seeded
 //! JONSWAP sea bit for bit (the ChaCha8 stream is portable) and the elevation and pressure
 //! head it gives at fixed points to round-off (std's transcendental functions may differ by
-//! an ulp between platforms' maths libraries). The same constants are checked by
+//! an ulp between platforms' maths libraries). And a short irregular `simulate` end to end. The same constants are checked by
 //! `cargo test --test sea_seed` and by `wasm-pack test --node`.
 
 use heelwave::sea::spectrum::{Discretisation, Spectrum, WaveComponents};
@@ -44,4 +44,42 @@ fn same_seed_same_sea() {
         "head {head} vs {}",
         FIELD.1
     );
+}
+
+/// A short irregular `simulate` end to end (resolve, the seeded sea, strip theory's
+/// coefficients and per-component diffraction, the adaptive integrator, the moment's onset):
+/// the dynamic angle and the roll, heave and elevation at G 6 s after the onset (t = 60 s), the same literals
+/// natively and in WebAssembly. What may differ between the two builds is the last bit of a
+/// transcendental function (std's maths library natively, Rust's libm-based one in wasm),
+/// carried through some thousand steps: the dynamic angle measured 6.2e-13 relative apart
+/// (17.899341329942 against 17.899341329953°, not bit for bit); the bound is 1e-10
+/// relative, with 1e-12 m or deg absolute for values near zero.
+const SIMULATE: [f64; 4] = [
+    17.899_341_329_952_996,
+    16.194_991_916_772_643,
+    0.379_210_928_944_231_03,
+    -0.602_771_825_749_147_3,
+];
+
+#[test]
+fn same_seed_same_simulation() {
+    let s = heelwave::scenario::Scenario::from_json(
+        r#"{"sea_state":{"hs_m":3,"tp_s":9,"component_count":12,"seed":2026},"duration_s":12,"heeling":{"lever_m":0.3}}"#,
+    )
+    .unwrap();
+    let out = heelwave::api::simulate(&s, None).unwrap();
+    let at = |ys: &[f64]| out.series.at(ys, 60.0).unwrap();
+    let got = [
+        out.dynamic_angle_deg.unwrap(),
+        at(&out.series.roll_deg),
+        at(&out.series.heave_m),
+        at(&out.series.wave_elevation_at_g_m),
+    ];
+    println!("SIMULATE {got:?} (t_moment {} s)", out.t_moment_s);
+    for (i, (g, e)) in got.iter().zip(SIMULATE).enumerate() {
+        assert!(
+            (g - e).abs() <= 1e-10 * e.abs() + 1e-12,
+            "value {i}: {g:e} vs {e:e}"
+        );
+    }
 }
