@@ -56,14 +56,10 @@ impl RegularWave {
         self
     }
 
-    /// Ramp factor r(t) ∈ [0, 1]: a C¹ smoothstep 3s² − 2s³.
+    /// Ramp factor r(t) ∈ [0, 1]: [`ramp`] over this wave's start and duration.
     #[inline]
     pub fn ramp(&self, t: f64) -> f64 {
-        if self.ramp_duration <= 0.0 {
-            return 1.0;
-        }
-        let s = ((t - self.ramp_start) / self.ramp_duration).clamp(0.0, 1.0);
-        s * s * (3.0 - 2.0 * s)
+        ramp(t, self.ramp_start, self.ramp_duration)
     }
 
     /// Phase k (X cos μ − Y sin μ) − ω t (rad) at Earth point (X, Y) (m) and time t (s).
@@ -116,6 +112,18 @@ pub fn encounter_frequency(omega: f64, speed: f64, heading: f64, g: f64) -> f64 
 #[inline]
 pub fn stretched_pressure_head(z: f64, zeta: f64, k: f64) -> f64 {
     zeta * (-k * (z + zeta)).exp() + z
+}
+
+/// The start-up ramp of every sea (the regular wave's and the irregular sea's): 0 before
+/// `start` (s), 1 after `start + duration` (s), the C¹ smoothstep 3s² − 2s³ of
+/// s = (t − start)/duration between; 1 at all times when `duration` ≤ 0 (no ramp).
+#[inline]
+pub fn ramp(t: f64, start: f64, duration: f64) -> f64 {
+    if duration <= 0.0 {
+        return 1.0;
+    }
+    let s = ((t - start) / duration).clamp(0.0, 1.0);
+    s * s * (3.0 - 2.0 * s)
 }
 
 #[cfg(test)]

@@ -88,14 +88,10 @@ impl IrregularSea {
         self
     }
 
-    /// Ramp factor r(t) ∈ [0, 1]: the C¹ smoothstep 3s² − 2s³ of `waves::RegularWave`.
+    /// Ramp factor r(t) ∈ [0, 1]: the regular wave's smoothstep (`waves::ramp`).
     #[inline]
     pub fn ramp(&self, t: f64) -> f64 {
-        if self.ramp_duration <= 0.0 {
-            return 1.0;
-        }
-        let s = ((t - self.ramp_start) / self.ramp_duration).clamp(0.0, 1.0);
-        s * s * (3.0 - 2.0 * s)
+        crate::waves::ramp(t, self.ramp_start, self.ramp_duration)
     }
 
     /// The sea frozen at time `t` (s), phases referred to Earth X = `x_ref` (m; the ship's
