@@ -27,7 +27,8 @@
 //! from the same rate.
 //! Depends on: `inputs`, `hydrostatics` (the upright table), `simulation` (the start-up's
 //! length and its evaluation rate, [`periods_of`], [`evaluation_rate_at`]), `analysis`
-//! (the time-domain RAO's run length), `hydro_source`, `waves`, serde, `error`.
+//! (the time-domain RAO's run length), `hydro_source`, `sea::strip` (the panels of the
+//! strip expansion), `sea::excitation`, `waves`, serde, `error`.
 
 use crate::hydrostatics;
 use crate::inputs::Inputs;

@@ -35,7 +35,7 @@
 //! reference the tests hold the fast one to (1e-10 relative).
 //!
 //! Depends on: `sea::spectrum` (components and runs), `pressure` (the [`FreeSurface`]
-//! trait), `waves` (conventions), nalgebra (vectors).
+//! trait), `waves` (conventions, the start-up ramp), nalgebra (vectors).
 
 use super::spectrum::{Run, WaveComponents};
 use crate::pressure::FreeSurface;
