@@ -776,11 +776,7 @@ pub fn estimate(
         "probability" => {
             let r: crate::requests::ProbabilityRequest = opts(options, "probability options")?;
             r.check()?;
-            Work::Probability {
-                seeds: r.seeds,
-                onsets: r.onsets,
-                record_s: r.record_s,
-            }
+            probability_work(&r)
         }
         "roll-stats" => {
             let r: crate::requests::RollStatsRequest = opts(options, "roll-stats options")?;
@@ -833,9 +829,30 @@ pub fn wave_integral_benchmark(
     Ok((ship, pose, wave, 3.0))
 }
 
+/// The work of a probability request: its share of the onsets on every realisation.
+fn probability_work(r: &crate::requests::ProbabilityRequest) -> Work<'static> {
+    Work::Probability {
+        seeds: r.seeds,
+        onsets: share_of(r).of(r.onsets),
+        record_s: r.record_s,
+    }
+}
+
+/// The onsets a request runs: its `part`, or all.
+fn share_of(
+    r: &crate::requests::ProbabilityRequest,
+) -> crate::analysis::dynamic_probability::OnsetShare {
+    use crate::analysis::dynamic_probability::OnsetShare;
+    r.part.map_or(OnsetShare::ALL, |p| OnsetShare {
+        index: p.index,
+        count: p.count,
+    })
+}
+
 /// `heelwave probability`: the dynamic angle in an irregular sea as a probability
 /// (`analysis::dynamic_probability`): the moment switched on at `request.onsets` instants of
-/// each of `request.seeds` realisations, each branching from the realisation's dense output.
+/// each of `request.seeds` realisations, each branching from the realisation's dense output
+/// (with `request.part`, only that share of the onsets).
 /// `progress(done, total)` after each onset.
 pub fn probability(
     scenario: &Scenario,
@@ -847,12 +864,7 @@ pub fn probability(
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
     require_sea(&inputs, "probability")?;
-    let work = Work::Probability {
-        seeds: request.seeds,
-        onsets: request.onsets,
-        record_s: request.record_s,
-    };
-    crate::budget::estimate("probability", &inputs, work)?.check()?;
+    crate::budget::estimate("probability", &inputs, probability_work(request))?.check()?;
     let case = case_of(scenario, &inputs, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
     let extra: Vec<f64> = request
@@ -866,46 +878,19 @@ pub fn probability(
         record_s: request.record_s,
         confidence: request.confidence,
     };
-    let p = dp::probability(&case, &inputs, &seeds, plan, &thresholds, &mut |d, t| {
-        progress(d, t)
-    })?;
-    let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
-    Ok(crate::outputs::ProbabilityOut {
-        dynamic_angle_deg: p.samples.iter().map(|s| s.angle.to_degrees()).collect(),
-        t_moment_s: p.samples.iter().map(|s| s.t_on).collect(),
-        roll_at_onset_deg: p.samples.iter().map(|s| s.roll_on.to_degrees()).collect(),
-        seed: p.samples.iter().map(|s| s.seed).collect(),
-        capsized: p.samples.iter().map(|s| s.capsized).collect(),
-        no_peak: p.samples.iter().filter(|s| s.no_peak).count(),
-        exceedance: p
-            .exceedance
-            .iter()
-            .map(|(t, e)| crate::outputs::ExceedanceOut::of(&t.name, t.angle, e))
-            .collect(),
-        convergence: p
-            .convergence
-            .iter()
-            .map(|(t, c)| crate::outputs::ConvergenceOut {
-                name: t.name.clone(),
-                threshold_deg: t.angle.to_degrees(),
-                n: c.iter().map(|e| e.n).collect(),
-                probability: c.iter().map(|e| e.p).collect(),
-                lower: c.iter().map(|e| e.lower).collect(),
-                upper: c.iter().map(|e| e.upper).collect(),
-            })
-            .collect(),
-        histogram_edges_deg: deg(&p.histogram.0),
-        histogram_counts: p.histogram.1.clone(),
-        exceedance_curve_deg: p
-            .exceedance_curve
-            .iter()
-            .map(|e| e.0.to_degrees())
-            .collect(),
-        exceedance_curve_probability: p.exceedance_curve.iter().map(|e| e.1).collect(),
+    let p = dp::probability(
+        &case,
+        &inputs,
+        &seeds,
+        plan,
+        share_of(request),
+        &thresholds,
+        &mut |d, t| progress(d, t),
+    )?;
+    let mut out = crate::outputs::ProbabilityOut {
         onsets: request.onsets,
         seeds,
         record_s: request.record_s,
-        slot_s: p.slot_s,
         energy_balance_dynamic_angle_deg: case.heeling.dynamic_angle_deg,
         lever_m: case.heeling.lever_m,
         capsize_angle_deg: case.capsize_angle.to_degrees(),
@@ -913,9 +898,146 @@ pub fn probability(
         settle_time_s: case.t_settle,
         sea_state: sea_out(&inputs, &case),
         hydrodynamics: case.hydro.method.clone(),
-        stats: p.stats.into(),
         notes: case.notes.clone(),
-    })
+        part: request.part,
+        ..Default::default()
+    };
+    fill_probability(&mut out, &p);
+    Ok(out)
+}
+
+/// The samples and statistics of `p` into `out` (the rest of `out` is the caller's).
+fn fill_probability(
+    out: &mut crate::outputs::ProbabilityOut,
+    p: &crate::analysis::dynamic_probability::Probability,
+) {
+    let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
+    out.dynamic_angle_deg = p.samples.iter().map(|s| s.angle.to_degrees()).collect();
+    out.t_moment_s = p.samples.iter().map(|s| s.t_on).collect();
+    out.roll_at_onset_deg = p.samples.iter().map(|s| s.roll_on.to_degrees()).collect();
+    out.seed = p.samples.iter().map(|s| s.seed).collect();
+    out.capsized = p.samples.iter().map(|s| s.capsized).collect();
+    out.onset_index = p.samples.iter().map(|s| s.onset).collect();
+    out.without_peak = p.samples.iter().map(|s| s.no_peak).collect();
+    out.no_peak = p.samples.iter().filter(|s| s.no_peak).count();
+    out.exceedance = p
+        .exceedance
+        .iter()
+        .map(|(t, e)| crate::outputs::ExceedanceOut::of(&t.name, t.angle, e))
+        .collect();
+    out.convergence = p
+        .convergence
+        .iter()
+        .map(|(t, c)| crate::outputs::ConvergenceOut {
+            name: t.name.clone(),
+            threshold_deg: t.angle.to_degrees(),
+            n: c.iter().map(|e| e.n).collect(),
+            probability: c.iter().map(|e| e.p).collect(),
+            lower: c.iter().map(|e| e.lower).collect(),
+            upper: c.iter().map(|e| e.upper).collect(),
+        })
+        .collect();
+    out.histogram_edges_deg = deg(&p.histogram.0);
+    out.histogram_counts = p.histogram.1.clone();
+    out.exceedance_curve_deg = p
+        .exceedance_curve
+        .iter()
+        .map(|e| e.0.to_degrees())
+        .collect();
+    out.exceedance_curve_probability = p.exceedance_curve.iter().map(|e| e.1).collect();
+    out.exceedance_band_deg = p.exceedance_band.iter().map(|e| e.0.to_degrees()).collect();
+    out.exceedance_band_lower = p.exceedance_band.iter().map(|e| e.1).collect();
+    out.exceedance_band_upper = p.exceedance_band.iter().map(|e| e.2).collect();
+    out.slot_s = p.slot_s;
+    out.stats = p.stats.into();
+}
+
+/// `probabilityMerge`: the shares of a probability run split over workers (`part` 0 to
+/// count − 1 of the same scenario and options, in any order) as one result, the numbers of
+/// the whole run: the samples put back seed by seed in onset order and their statistics
+/// made again (`dynamic_probability::summarise`).
+pub fn probability_merge(
+    parts: &[crate::outputs::ProbabilityOut],
+) -> Result<crate::outputs::ProbabilityOut> {
+    use crate::analysis::dynamic_probability as dp;
+    let bad = |why: &str| Error::field("parts", parts.len(), why.to_string());
+    let first = parts
+        .first()
+        .ok_or_else(|| bad("need at least one share"))?;
+    let count = first.part.map_or(1, |p| p.count);
+    let mut indices: Vec<usize> = parts
+        .iter()
+        .map(|p| p.part.map_or(0, |q| q.index))
+        .collect();
+    indices.sort_unstable();
+    if parts.len() != count
+        || indices.iter().enumerate().any(|(i, &k)| i != k)
+        || parts.iter().any(|p| p.part.map_or(1, |q| q.count) != count)
+    {
+        return Err(bad("need every share of one run, each once"));
+    }
+    let confidence = first.exceedance.first().map_or(0.95, |e| e.confidence);
+    for p in parts {
+        if p.onsets != first.onsets
+            || p.seeds != first.seeds
+            || p.record_s != first.record_s
+            || p.exceedance.len() != first.exceedance.len()
+            || p.exceedance.iter().zip(&first.exceedance).any(|(a, b)| {
+                a.name != b.name || a.threshold_deg != b.threshold_deg || a.confidence != confidence
+            })
+        {
+            return Err(bad("the shares are of different runs (onsets, seeds, record, thresholds or confidence differ)"));
+        }
+    }
+    let rank = |seed: u64| {
+        first
+            .seeds
+            .iter()
+            .position(|&s| s == seed)
+            .unwrap_or(usize::MAX)
+    };
+    let mut samples = Vec::with_capacity(first.onsets * first.seeds.len());
+    let mut stats = crate::integrate::Stats::default();
+    for p in parts {
+        for j in 0..p.dynamic_angle_deg.len() {
+            samples.push(dp::OnsetSample {
+                seed: p.seed[j],
+                t_on: p.t_moment_s[j],
+                roll_on: p.roll_at_onset_deg[j].to_radians(),
+                angle: p.dynamic_angle_deg[j].to_radians(),
+                capsized: p.capsized[j],
+                no_peak: p.without_peak.get(j).copied().unwrap_or(false),
+                onset: p.onset_index[j],
+            });
+        }
+        stats.rhs_evaluations += p.stats.rhs_evaluations;
+        stats.accepted_steps += p.stats.accepted_steps;
+        stats.rejected_steps += p.stats.rejected_steps;
+    }
+    samples.sort_by_key(|s| (rank(s.seed), s.onset));
+    let whole = samples.len() == first.onsets * first.seeds.len()
+        && samples
+            .iter()
+            .enumerate()
+            .all(|(i, s)| rank(s.seed) == i / first.onsets && s.onset == i % first.onsets);
+    if !whole {
+        return Err(bad("the shares do not hold every onset of every seed once"));
+    }
+    let thresholds: Vec<dp::Threshold> = first
+        .exceedance
+        .iter()
+        .map(|e| dp::Threshold {
+            name: e.name.clone(),
+            angle: e.threshold_deg.to_radians(),
+        })
+        .collect();
+    let p = dp::summarise(samples, &thresholds, confidence, first.slot_s, stats)?;
+    let mut out = crate::outputs::ProbabilityOut {
+        part: None,
+        ..first.clone()
+    };
+    fill_probability(&mut out, &p);
+    Ok(out)
 }
 
 /// `heelwave roll-stats`: roll maxima in an irregular sea without the moment, their

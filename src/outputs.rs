@@ -728,6 +728,10 @@ pub struct ProbabilityOut {
     pub seed: Vec<u64>,
     /// Whether each branch capsized before its first peak.
     pub capsized: Vec<bool>,
+    /// Index of each onset on its realisation (its slot, 0 to `onsets` − 1).
+    pub onset_index: Vec<usize>,
+    /// Whether each branch ended without a peak.
+    pub without_peak: Vec<bool>,
     /// Branches that ended without a peak (their sample is the largest roll towards the
     /// moment).
     pub no_peak: usize,
@@ -744,6 +748,15 @@ pub struct ProbabilityOut {
     pub exceedance_curve_deg: Vec<f64>,
     /// … and the probability of exceeding each (Weibull plotting position i/(n+1)).
     pub exceedance_curve_probability: Vec<f64>,
+    /// Confidence band of the exceedance curve: angles (deg, up to 1000 of the sorted
+    /// ones) …
+    pub exceedance_band_deg: Vec<f64>,
+    /// … and the Clopper–Pearson interval of the fraction of samples above each.
+    pub exceedance_band_lower: Vec<f64>,
+    /// (upper end)
+    pub exceedance_band_upper: Vec<f64>,
+    /// The share of the onsets this result holds (null: all of them).
+    pub part: Option<crate::requests::ProbabilityPart>,
     /// Onsets per realisation.
     pub onsets: usize,
     /// Realisations' seeds.

@@ -224,6 +224,20 @@ pub struct ProbabilityRequest {
     pub downflooding_deg: Option<f64>,
     /// Confidence level of the intervals (0.5 to 0.999).
     pub confidence: f64,
+    /// Only a share of the onsets (the page's workers split a run this way; null: all).
+    pub part: Option<ProbabilityPart>,
+}
+
+/// One share of a probability run split over workers: of each realisation, the onsets
+/// `index`, `index + count`, … (the same instants as the whole run); `probabilityMerge`
+/// of all `count` shares gives the whole run's numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbabilityPart {
+    /// Which share (0 to count − 1).
+    pub index: usize,
+    /// Into how many shares the onsets are dealt (1 to 64, at most the onsets).
+    pub count: usize,
 }
 
 impl Default for ProbabilityRequest {
@@ -235,6 +249,7 @@ impl Default for ProbabilityRequest {
             thresholds_deg: Vec::new(),
             downflooding_deg: None,
             confidence: 0.95,
+            part: None,
         }
     }
 }
@@ -288,6 +303,22 @@ impl ProbabilityRequest {
                 self.confidence,
                 "must be between 0.5 and 0.999",
             ));
+        }
+        if let Some(p) = self.part {
+            if !(1..=64).contains(&p.count) || p.count > self.onsets {
+                return Err(Error::field(
+                    "part.count",
+                    p.count,
+                    "must be between 1 and 64 and at most the onsets",
+                ));
+            }
+            if p.index >= p.count {
+                return Err(Error::field(
+                    "part.index",
+                    p.index,
+                    "must be below part.count",
+                ));
+            }
         }
         Ok(())
     }

@@ -250,6 +250,15 @@ pub fn probability(
     })?)
 }
 
+/// `probabilityMerge(parts)`: the shares of a probability run split over workers (each a
+/// `probability()` result with options `part: {index, count}`) as one result with the
+/// whole run's numbers (`api::probability_merge`).
+#[wasm_bindgen(js_name = probabilityMerge)]
+pub fn probability_merge(parts: JsValue) -> Result<JsValue, JsValue> {
+    let parts: Vec<crate::outputs::ProbabilityOut> = chart_input(parts, "probability shares")?;
+    to_js(&api::probability_merge(&parts).map_err(js_error)?)
+}
+
 /// `rollStats(scenario, options, onProgress)`: roll maxima in the scenario's irregular sea
 /// without the moment, their Rayleigh and Weibull fits and the most probable largest roll in
 /// an hour (`api::roll_stats`); options `{seeds, record_s}`; `onProgress(done, total)` after
@@ -782,4 +791,48 @@ pub fn draw_decay_fit(
         &chart_style(scale),
     )
     .map_err(js_error)
+}
+
+/// `drawSeaRecord(canvasId, simulation, scale)`: the sea's elevation at G and the roll over
+/// the whole run of a `simulate()` result.
+#[wasm_bindgen(js_name = drawSeaRecord)]
+pub fn draw_sea_record(
+    canvas_id: &str,
+    simulation: JsValue,
+    scale: Option<f64>,
+) -> Result<(), JsValue> {
+    let sim: crate::outputs::SimulationOut = chart_input(simulation, "simulation")?;
+    crate::plot::sea_charts::draw_sea_record(&canvas_area(canvas_id)?, &sim, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawAngleHistogram(canvasId, probability, scale)`: the histogram of the dynamic angle
+/// of a `probability()` result.
+#[wasm_bindgen(js_name = drawAngleHistogram)]
+pub fn draw_angle_histogram(
+    canvas_id: &str,
+    p: JsValue,
+    scale: Option<f64>,
+) -> Result<(), JsValue> {
+    let v: crate::outputs::ProbabilityOut = chart_input(p, "probability")?;
+    crate::plot::sea_charts::draw_angle_histogram(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawExceedance(canvasId, probability, scale)`: P(angle > x) with its confidence band and
+/// the thresholds of a `probability()` result.
+#[wasm_bindgen(js_name = drawExceedance)]
+pub fn draw_exceedance(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::outputs::ProbabilityOut = chart_input(p, "probability")?;
+    crate::plot::sea_charts::draw_exceedance(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawConvergence(canvasId, probability, scale)`: the estimates of a `probability()`
+/// result against the number of samples.
+#[wasm_bindgen(js_name = drawConvergence)]
+pub fn draw_convergence(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::outputs::ProbabilityOut = chart_input(p, "probability")?;
+    crate::plot::sea_charts::draw_convergence(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
 }

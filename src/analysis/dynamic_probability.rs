@@ -69,6 +69,8 @@ pub struct OnsetSample {
     pub capsized: bool,
     /// The branch ended (duration) without a peak.
     pub no_peak: bool,
+    /// Index of the onset on its realisation (0 to N − 1: its slot).
+    pub onset: usize,
 }
 
 /// Everything `probability` measured.
@@ -85,6 +87,10 @@ pub struct Probability {
     /// Exceedance curve (angle rad, probability) of all samples (capsizes at the capsize
     /// angle).
     pub exceedance_curve: Vec<(f64, f64)>,
+    /// The confidence band of the exceedance curve: (angle rad, lower, upper), the
+    /// interval of the fraction of samples above the angle, at up to [`BAND_POINTS`] of
+    /// the sorted angles.
+    pub exceedance_band: Vec<(f64, f64, f64)>,
     /// Slot of the stratified onsets (s): the record divided by N.
     pub slot_s: f64,
     /// Integrator statistics of everything run.
@@ -201,13 +207,42 @@ pub struct OnsetPlan {
     pub confidence: f64,
 }
 
-/// `probability`: the plan's onsets on each realisation of each of `seeds`, thresholds
-/// `thresholds`. `progress(done, total)` after each onset.
+/// Which onsets of each realisation one run computes: every `count`-th from `index`
+/// (onsets `index`, `index + count`, …). The page splits a probability over its workers
+/// this way: each worker runs every realisation and its share of the onsets, the same
+/// instants as the whole run (every slot's random draw is made, used or not), and
+/// [`summarise`] of the merged samples gives the whole run's numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OnsetShare {
+    /// Which share (0 to count − 1).
+    pub index: usize,
+    /// Into how many shares the onsets are dealt.
+    pub count: usize,
+}
+
+impl OnsetShare {
+    /// All the onsets.
+    pub const ALL: OnsetShare = OnsetShare { index: 0, count: 1 };
+
+    /// Whether onset `i` is in this share.
+    pub fn has(&self, i: usize) -> bool {
+        i % self.count == self.index
+    }
+
+    /// How many of `onsets` onsets are in this share.
+    pub fn of(&self, onsets: usize) -> usize {
+        (0..onsets).filter(|&i| self.has(i)).count()
+    }
+}
+
+/// `probability`: the plan's onsets on each realisation of each of `seeds` (those of
+/// `share`), thresholds `thresholds`. `progress(done, total)` after each onset.
 pub fn probability(
     case: &Case,
     inputs: &crate::inputs::Inputs,
     seeds: &[u64],
     plan: OnsetPlan,
+    share: OnsetShare,
     thresholds: &[Threshold],
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Probability> {
@@ -216,10 +251,10 @@ pub fn probability(
         record_s,
         confidence,
     } = plan;
-    let mut samples = Vec::with_capacity(seeds.len() * onsets);
+    let mut samples = Vec::with_capacity(seeds.len() * share.of(onsets));
     let mut stats = crate::integrate::Stats::default();
     let slot = record_s / onsets as f64;
-    let total = seeds.len() * onsets;
+    let total = seeds.len() * share.of(onsets);
     let sign = if case.moment() >= 0.0 { 1.0 } else { -1.0 };
     for &seed in seeds {
         let c = with_seed(case, seed, inputs)?;
@@ -228,7 +263,11 @@ pub fn probability(
         // The onsets' stream is the seed's, apart from the phases' (a fixed offset key).
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6f6e_7365_7473_0001);
         for i in 0..onsets {
-            let t_on = c.t_settle + slot * (i as f64 + rng.random::<f64>());
+            let draw = rng.random::<f64>();
+            if !share.has(i) {
+                continue;
+            }
+            let t_on = c.t_settle + slot * (i as f64 + draw);
             let t_on = t_on.min(c.t_settle + record_s);
             let y_on = settled.state_at(t_on)?;
             let r = simulation::respond(&c, t_on, y_on, false, true)?;
@@ -252,10 +291,24 @@ pub fn probability(
                 angle,
                 capsized,
                 no_peak,
+                onset: i,
             });
             progress(samples.len(), total);
         }
     }
+    summarise(samples, thresholds, confidence, slot, stats)
+}
+
+/// The statistics of the samples (seed by seed, in onset order): exceedance of each
+/// threshold with its interval at `confidence`, convergence, histogram and exceedance curve.
+/// `probability` ends here, and so does the merge of a split run's shares.
+pub fn summarise(
+    samples: Vec<OnsetSample>,
+    thresholds: &[Threshold],
+    confidence: f64,
+    slot: f64,
+    stats: crate::integrate::Stats,
+) -> Result<Probability> {
     // A capsize exceeds every threshold: its sample is +∞ for the counts.
     let values: Vec<f64> = samples
         .iter()
@@ -284,16 +337,44 @@ pub fn probability(
         Empirical::new(&finite)?.histogram(histogram_bins(finite.len()))
     };
     let all: Vec<f64> = samples.iter().map(|s| s.angle).collect();
-    let exceedance_curve = Empirical::new(&all)?.exceedance_curve();
+    let empirical = Empirical::new(&all)?;
+    let exceedance_curve = empirical.exceedance_curve();
+    let exceedance_band = band(&empirical, confidence)?;
     Ok(Probability {
         samples,
         exceedance,
         convergence,
         histogram,
         exceedance_curve,
+        exceedance_band,
         slot_s: slot,
         stats,
     })
+}
+
+/// Most points of the exceedance curve's confidence band (each is a Clopper–Pearson
+/// interval, two inverse Beta distributions: a million samples must not cost minutes).
+pub const BAND_POINTS: usize = 1000;
+
+/// The Clopper–Pearson band of the fraction of samples above each of up to
+/// [`BAND_POINTS`] sorted angles (evenly spaced in rank, the first and last included).
+fn band(e: &Empirical, confidence: f64) -> Result<Vec<(f64, f64, f64)>> {
+    let n = e.sorted.len();
+    let points = n.min(BAND_POINTS);
+    let mut out: Vec<(f64, f64, f64)> = Vec::with_capacity(points);
+    for j in 0..points {
+        let i = if points > 1 {
+            j * (n - 1) / (points - 1)
+        } else {
+            0
+        };
+        let x = e.sorted[i];
+        let above = n - e.sorted.partition_point(|&v| v <= x);
+        let (lo, hi) =
+            statistics::binomial_interval(above, n, confidence, Interval::ClopperPearson)?;
+        out.push((x, lo, hi));
+    }
+    Ok(out)
 }
 
 /// Bins of a histogram of n samples: √n, 5 to 40.

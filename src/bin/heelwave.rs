@@ -477,6 +477,7 @@ mod cli {
                     thresholds_deg: threshold,
                     downflooding_deg: downflooding,
                     confidence,
+                    part: None,
                 };
                 let out = api::probability(&sc, &req, read, &mut |_, _| {})
                     .map_err(|e| option_names(e, PROBABILITY_OPTIONS))?;

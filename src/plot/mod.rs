@@ -10,6 +10,7 @@ pub mod data;
 pub mod figures;
 pub mod profile;
 pub mod roll;
+pub mod sea_charts;
 pub mod stability;
 pub mod style;
 pub mod sweep;
