@@ -329,7 +329,8 @@ pub fn schema() -> Result<JsValue, JsValue> {
 }
 
 /// `optionDefaults()`: the defaults of the commands' options, `{sweep, gm_wave, gz, gz_wave,
-/// omega}` (crest positions from/to/step and full runs, heel ranges, frequency range).
+/// omega, probability, roll_stats}` (crest positions from/to/step and full runs, heel
+/// ranges, frequency range, onsets, seeds, record and confidence of the statistics).
 #[wasm_bindgen(js_name = optionDefaults)]
 pub fn option_defaults() -> Result<JsValue, JsValue> {
     #[derive(serde::Serialize)]
@@ -339,6 +340,8 @@ pub fn option_defaults() -> Result<JsValue, JsValue> {
         gz: api::GzRequest,
         gz_wave: api::GzRequest,
         omega: api::OmegaRange,
+        probability: api::ProbabilityRequest,
+        roll_stats: api::RollStatsRequest,
     }
     to_js(&Defaults {
         sweep: api::SweepRequest::default(),
@@ -346,6 +349,8 @@ pub fn option_defaults() -> Result<JsValue, JsValue> {
         gz: api::GzRequest::default(),
         gz_wave: api::GzRequest::IN_WAVE,
         omega: api::OmegaRange::default(),
+        probability: api::ProbabilityRequest::default(),
+        roll_stats: api::RollStatsRequest::default(),
     })
 }
 

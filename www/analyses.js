@@ -20,6 +20,8 @@ const TABS = [
   { tab: 'tab-spectrum', panel: 'panel-spectrum', canvas: 'chart-spectrum' },
   { tab: 'tab-mathieu', panel: 'panel-mathieu', canvas: 'chart-mathieu' },
   { tab: 'tab-decay', panel: 'panel-decay', canvas: 'chart-decay' },
+  { tab: 'tab-prob', panel: 'panel-prob', canvas: ['chart-prob-hist', 'chart-prob-exceed', 'chart-prob-conv'] },
+  { tab: 'tab-rollstats', panel: 'panel-rollstats', canvas: [] },
 ];
 
 /** Bytes of a string in UTF-8 (what the core counts), without encoding a copy of it. */
@@ -60,7 +62,7 @@ export function setupAnalyses(ctx) {
       $(t.panel).hidden = !on;
     });
     if (focus) $(TABS[i].tab).focus();
-    charts.redraw(TABS[i].canvas);
+    for (const c of [TABS[i].canvas].flat()) charts.redraw(c);
   }
   TABS.forEach((t, i) => {
     $(t.tab).addEventListener('click', () => select(i));

@@ -27,6 +27,8 @@ import { seriesCsv, sweepCsv, saveText } from './downloads.js';
 import { TERMS, termId, lookup } from './glossary.js';
 import { setupGuided } from './guided.js';
 import { buildOfficerFields, seedDimensions, forgetHullFields, DIMENSIONS, redrawCriteriaGz } from './officer-ui.js';
+import { buildSeaFields } from './sea-ui.js';
+import { setupProbability, showOptions, probabilityCaption } from './probability.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -75,7 +77,9 @@ function applyDamping(alpha, beta) {
 /** The caption of a downloaded chart: the case of the run it shows, or of the form. */
 function captionOf(canvas) {
   const { sim, simCase, simStatics, statics } = session;
-  if (['chart-roll', 'chart-motions', 'chart-profile'].includes(canvas) && sim && simCase) {
+  const prob = probabilityCaption(canvas);
+  if (prob) return prob;
+  if (['chart-roll', 'chart-motions', 'chart-profile', 'chart-sea'].includes(canvas) && sim && simCase) {
     return caseCaption(simCase, (simStatics ?? statics)?.hydro, sim);
   }
   const f = readForm();
@@ -214,6 +218,7 @@ function wire() {
     if (location.hash === state.encode(linkScenario(f), f.ui, session.runs)) return;
     const r = restore();
     showNotice([...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })]);
+    showOptions();
     if (r.runs) { session.runs = r.runs; state.saveRuns(session.runs); drawRuns(); }
     onChange();
   });
@@ -284,6 +289,7 @@ async function main() {
   // The page starts in the core's default wave (the paper's ω, steepness 1/50, head sea).
   session.pageDefault = { ...structuredClone(session.schema.defaults), wave: structuredClone(session.schema.waveDefaults) };
   buildOfficerFields();
+  buildSeaFields();
   wire();
   setupHelp();
   setupGuided();
@@ -305,6 +311,10 @@ async function main() {
   const r = restore();
   const notes = [...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })];
   if (notes.length) showNotice(notes);
+  setupProbability({
+    module: session.module,
+    currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
+  });
   // The link's sweep runs when it has some, else the ones kept in this browser.
   session.runs = r.runs ?? state.loadRuns();
   if (r.runs) state.saveRuns(session.runs);

@@ -48,6 +48,10 @@ const drawers = {
   'chart-spectrum': (id, d, s) => hw.drawSpectrum(id, d.spectrum, s),
   'chart-mathieu': (id, d, s) => hw.drawMathieu(id, d.mathieu, s),
   'chart-decay': (id, d, s) => hw.drawDecayFit(id, d.csv, d.fit, s),
+  'chart-sea': (id, d, s) => hw.drawSeaRecord(id, d.sim, s),
+  'chart-prob-hist': (id, d, s) => hw.drawAngleHistogram(id, d.p, s),
+  'chart-prob-exceed': (id, d, s) => hw.drawExceedance(id, d.p, s),
+  'chart-prob-conv': (id, d, s) => hw.drawConvergence(id, d.p, s),
 };
 
 /** Draw chart `id` from `data` (null: the placeholder `empty`). Errors go to the console. */

@@ -170,4 +170,33 @@ export class Pool {
     )));
     return { result: merge(positions, parts, results), workers: parts.length };
   }
+
+  /** Workers a probability of `options` runs on: min(hardwareConcurrency, 8, onsets). */
+  static probabilityWorkers(options) {
+    const cores = Math.max(1, navigator.hardwareConcurrency || 2);
+    return Math.max(1, Math.min(cores, 8, options.onsets));
+  }
+
+  /**
+   * The core's `probability` split over the pool: worker k of n runs every realisation and
+   * the onsets k, k + n, … of each (options `part`), and the core merges the shares
+   * (`probabilityMerge`) into the whole run's numbers, the same as one worker would give.
+   * `onProgress(done, total)` counts the onsets of all the workers.
+   */
+  async probability(scenario, options, onProgress) {
+    const n = Pool.probabilityWorkers(options);
+    const engines = this.size(n);
+    const total = options.onsets * options.seeds;
+    if (n === 1) {
+      const result = await engines[0].call('probability', { scenario, options }, (d) => onProgress?.(d, total));
+      return { result, workers: 1 };
+    }
+    const done = new Array(n).fill(0);
+    const parts = await Promise.all(engines.map((e, k) => e.call(
+      'probability', { scenario, options: { ...options, part: { index: k, count: n } } },
+      (d) => { done[k] = d; onProgress?.(done.reduce((a, b) => a + b, 0), total); },
+    )));
+    const result = await engines[0].call('probabilityMerge', { parts });
+    return { result, workers: n };
+  }
 }

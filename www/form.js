@@ -12,6 +12,7 @@ import * as charts from './charts.js';
 import * as state from './state.js';
 import { readOfficer, writeOfficer, officerVisibility, DIMENSIONS } from './officer-ui.js';
 import { isCause } from './officer.js';
+import { readSea, writeSea, seaVisibility, seaInfo } from './sea-ui.js';
 
 const $ = (id) => document.getElementById(id);
 export const FILE_OPTION = '__file__';
@@ -36,7 +37,14 @@ export function defaultUi(options) {
     loadBy: 'displacement', waveBy: 'omega', heightBy: 'steepness', momentBy: 'angle', moment_kn_m: null,
     speedBy: 'ms', waveValue: null, sweep: { from: sw.from, to: sw.to, step: sw.step, full: false },
     motions: false, hullFile: null,
+    // The statistics of a sea state (probability.js): the core's option defaults.
+    probability: pick(options.probability, ['onsets', 'seeds', 'record_s', 'confidence']),
+    rollStats: pick(options.roll_stats, ['seeds', 'record_s']),
   };
+}
+
+function pick(o, keys) {
+  return Object.fromEntries(keys.map((k) => [k, o?.[k]]));
 }
 
 export function radio(name) {
@@ -150,8 +158,13 @@ export function readForm() {
   set('damping.alpha_per_s', own('alpha', 'damping.alpha_per_s'));
   set('damping.beta_per_rad', own('beta', 'damping.beta_per_rad'));
 
-  if (radio('sea') === 'still') {
+  const sea = radio('sea');
+  if (sea !== 'irregular') s.sea_state = null;
+  if (sea === 'still') {
     s.wave = null;
+  } else if (sea === 'irregular') {
+    s.wave = null;
+    readSea(s, num, errors, Number(radio('heading')));
   } else {
     const wave = { ...session.schema.waveDefaults, ...(session.base.wave || {}) };
     u.waveBy = $('wave-by').value;
@@ -351,7 +364,8 @@ export function writeForm(s, u, { onHullFile } = {}) {
   own('alpha', s.damping?.alpha_per_s); own('beta', s.damping?.beta_per_rad);
 
   const w = s.wave;
-  setRadio('sea', w ? 'wave' : 'still');
+  setRadio('sea', s.sea_state ? 'irregular' : w ? 'wave' : 'still');
+  writeSea(s.sea_state);
   const wave = w || session.schema.waveDefaults;
   $('wave-by').value = ui.waveBy;
   if (w && ui.waveValue && ui.waveBy !== 'omega') {
@@ -366,7 +380,8 @@ export function writeForm(s, u, { onHullFile } = {}) {
   ui.heightBy = wave.height_m != null ? 'height' : 'steepness';
   $('height-by').value = ui.heightBy;
   setVal('height-value', wave.height_m != null ? wave.height_m : (wave.steepness ?? session.schema.waveDefaults.steepness));
-  setRadio('heading', Math.cos((wave.heading_deg * Math.PI) / 180) < 0 ? 180 : 0);
+  const heading = s.sea_state && !w ? (s.sea_state.heading_deg ?? 180) : wave.heading_deg;
+  setRadio('heading', Math.cos((heading * Math.PI) / 180) < 0 ? 180 : 0);
 
   setVal('speed-ms', s.speed_m_s);
   $('speed-kn').value = fmtIn(Number(((s.speed_m_s || 0) / KNOT).toFixed(3)));
@@ -420,7 +435,10 @@ export function updateVisibility() {
   const draft = radio('load-by') === 'draft';
   $('f-displacement').hidden = draft;
   $('f-draft').hidden = !draft;
-  $('wave-fields').hidden = radio('sea') === 'still';
+  $('wave-fields').hidden = radio('sea') !== 'wave';
+  $('sea-fields').hidden = radio('sea') !== 'irregular';
+  $('heading-group').hidden = radio('sea') === 'still';
+  seaVisibility();
   officerVisibility();
   $('f-pulse').hidden = radio('shape') !== 'pulse';
   $('f-mesh-stations').hidden = !($('hull').value === FILE_OPTION && isMeshFile(session.loadedFile?.name));
@@ -449,6 +467,7 @@ export function updateInfo(f) {
     const steep = H / lambda;
     $('height-info').textContent = `H = ${fmt(H, 2)} m · H/λ = ${fmt(steep, 4)}${steep > 0 ? ` = 1/${fmt(1 / steep, 1)}` : ''}`;
   }
+  seaInfo(s.sea_state, fmt);
   const lpp = statics?.outline?.lpp_m;
   $('speed-info').textContent = lpp
     ? `Froude number V/√(g Lpp) = ${fmt(s.speed_m_s / Math.sqrt(g * lpp), 3)}` : '';
@@ -540,6 +559,7 @@ export function restore() {
   if (!from || !from.scenario) return { scenario: structuredClone(session.pageDefault), ui: D, runs, notes: from ? from.notes : [] };
   const s = from.scenario;
   if (s.wave) s.wave = deepMerge(session.schema.waveDefaults, s.wave);
+  if (s.sea_state) s.sea_state = deepMerge(session.schema.seaDefaults, s.sea_state);
   const notes = from.notes.length ? [`Some of ${source} could not be used: ${from.notes.join('; ')}.`] : [];
   return { scenario: deepMerge(session.pageDefault, s), ui: deepMerge(D, from.ui || {}), runs, notes };
 }

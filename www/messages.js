@@ -10,7 +10,7 @@ import { fieldId } from './officer.js';
 const $ = (id) => document.getElementById(id);
 
 /** Scenario fields whose input is made from the schema (officer-ui.js): the id is fieldId(path). */
-const MADE = /^(criteria\.|hull_spec\.|heeling\.cause\.|loading\.free_surface_moment_t_m$|hull_lpp_m$|hull_ap_x_m$)/;
+const MADE = /^(criteria\.|hull_spec\.|heeling\.cause\.|sea_state\.|loading\.free_surface_moment_t_m$|hull_lpp_m$|hull_ap_x_m$)/;
 
 /** The form's input of each scenario field (and of the sweep options the core names). */
 export const FIELD_INPUT = {
@@ -26,6 +26,7 @@ export const FIELD_INPUT = {
   duration_s: 'duration', initial_heel_deg: 'heel0', hydrodynamics: 'hydro',
   'crest.from': 'sweep-from', 'crest.to': 'sweep-to', 'crest.step': 'sweep-step', crest_position: 'sweep-from',
   decay_csv: 'decay-csv',
+  'sea_state.tp_s': 'sea-period', 'sea_state.tz_s': 'sea-period', 'sea_state.heading_deg': 'heading',
 };
 
 /** The input a core error message is about, if it names one. */
@@ -33,6 +34,7 @@ export function inputOf(msg) {
   const m = /(?:scenario |sweep |option )?field `([^`]+)`/.exec(msg);
   if (m) {
     if (FIELD_INPUT[m[1]]) return FIELD_INPUT[m[1]];
+    if (/^sea_state\.components\[/.test(m[1])) return 'sea-state-components';
     if (MADE.test(m[1])) return fieldId(m[1]);
     const top = m[1].split('.')[0];
     if (top === 'loading' || top === 'damping') return 'loading';
@@ -86,6 +88,18 @@ const PLAIN = [
     (m) => `The dimensions do not make a hull: ${m[3]}.`],
   [/`heeling\.shape` = [^:]+: is the weather criterion's sequence/, 'moment-by',
     () => 'The gust shape is the weather criterion’s: choose the wind cause for it, or a step or pulse.'],
+  [/`sea_state\.tz_s` = ([^:]+): gives a peak period of ([^ ]+) s, outside \[1, 40\] s/, 'sea-period',
+    (m) => `With this spectrum a zero-upcrossing period of ${num(m[1])} s means a peak period of ${num(m[2])} s, outside the 1–40 s the tool takes: enter a shorter or longer Tz, or give Tp instead.`],
+  [/`sea_state\.omega_max_rad_s` = ([^:]+): must be above sea_state\.omega_min_rad_s \(([^ ]+) rad\/s\)/, 'sea-state-omega-max-rad-s',
+    (m) => `The highest frequency (${num(m[1])} rad/s) must be at least 1 % above the lowest (${num(m[2])} rad/s): raise it, or clear both boxes to take the band from the spectrum.`],
+  [/`sea_state\.components` = [^:]+: spectrum `components` needs at least one/, 'sea-state-components',
+    () => 'Give at least one wave component, one a line: amplitude (m), ω (rad/s), phase (deg), e.g. “1.5, 0.63, 0”.'],
+  [/`sea_state` = [^:]+: (sweep|[\w-]+) runs in a regular wave or still water/, null,
+    (m) => `The ${m[1] === 'sweep' ? 'crest sweep' : m[1]} needs a regular wave or still water: in a sea state the crest at the onset is a matter of chance. Use “Probability” under Analyses for the dynamic angle’s distribution, or choose a regular wave.`],
+  [/`sea_state` = null: (probability|roll-stats) needs an irregular sea/, 'sea',
+    (m) => `${m[1] === 'probability' ? 'The probability of a dynamic angle' : 'Roll statistics'} needs a sea state: choose “sea state (irregular)” under Sea first.`],
+  [/the roll stays at zero: in a long-crested head or following sea/, 'heel0',
+    () => 'The upright ship does not roll in a head or following sea unless something starts it (the wave can only pump a roll that is there): give an initial heel of a few degrees, or use the probability with the moment.'],
   [/`hydrodynamics` = [^:]+: panel-code results are read from files by the command line/, 'hydro',
     () => 'Panel-code (WAMIT) results can only be used from the command line: choose strip theory or none here.'],
 ];

@@ -8,6 +8,7 @@ import * as charts from './charts.js';
 import * as state from './state.js';
 import { lookup } from './glossary.js';
 import { rollBanner } from './officer.js';
+import { seaCaption } from './sea.js';
 
 const $ = (id) => document.getElementById(id);
 export const EMPTY = {
@@ -16,6 +17,7 @@ export const EMPTY = {
   sweep: 'Run a sweep to see the dynamic angle against the crest position',
   gz: 'Computing the GZ curve…',
   profile: 'Run a simulation to see the wave along the hull at the onset',
+  sea: 'Run a simulation in a sea state to see the sea at G and the roll',
 };
 
 /**
@@ -160,6 +162,12 @@ export function drawSimCharts() {
   const sim = session.sim;
   charts.draw('chart-roll', sim ? { sim } : null, EMPTY.roll);
   charts.draw('chart-motions', sim ? { sim } : null, EMPTY.motions);
+  // In a sea state: the sea's elevation at G and the roll over the whole run.
+  const fig = $('fig-sea');
+  const wasHidden = fig.hidden;
+  fig.hidden = !sim?.sea_state;
+  charts.draw('chart-sea', sim?.sea_state ? { sim } : null, EMPTY.sea);
+  if (wasHidden && !fig.hidden) charts.redraw('chart-sea');
   if (sim) drawProfile(); else charts.draw('chart-profile', null, EMPTY.profile);
 }
 
@@ -239,7 +247,7 @@ export function runName(f, pageDefault, taken) {
 
 
 /** The charts drawn from the last simulation (marked with it when it is out of date). */
-const SIM_FIGURES = ['fig-roll', 'fig-motions', 'fig-profile'];
+const SIM_FIGURES = ['fig-roll', 'fig-motions', 'fig-profile', 'fig-sea'];
 
 /**
  * Mark the results, and every chart drawn from them, as out of date when the form no longer
@@ -274,7 +282,8 @@ export function caseCaption(f, hydro = null, sim = null) {
   const kg = L.kg_m ?? hydro?.kg_m;
   const load = [disp != null ? `Δ ${fmt(disp, 0)} t` : (L.draft_m != null ? `T ${fmt(L.draft_m, 2)} m` : null), kg != null ? `KG ${fmt(kg, 3)} m` : null].filter(Boolean);
   if (load.length) parts.push(load.join(', '));
-  if (!s.wave) parts.push('still water');
+  if (s.sea_state) parts.push(seaCaption(s.sea_state, fmt));
+  else if (!s.wave) parts.push('still water');
   else {
     const w = s.wave;
     const sea = Math.cos((w.heading_deg * Math.PI) / 180) < 0 ? 'head sea' : 'following sea';
@@ -288,7 +297,7 @@ export function caseCaption(f, hydro = null, sim = null) {
   let m = lever != null ? `lever ${fmt(lever, 3)} m` : `lever for ${fmtIn(h.target_dynamic_angle_deg)}° dynamic`;
   if (moment != null) m += ` (${fmt(moment, 0)} kN·m)`;
   m += h.shape === 'pulse' ? `, pulse ${fmtIn(h.pulse_roll_periods)} T` : ', step';
-  m += h.phase_at_g_deg != null ? `, phase at G ${fmtIn(h.phase_at_g_deg)}°` : `, crest ${fmtIn(h.crest_position)} Lpp`;
+  if (!s.sea_state) m += h.phase_at_g_deg != null ? `, phase at G ${fmtIn(h.phase_at_g_deg)}°` : `, crest ${fmtIn(h.crest_position)} Lpp`;
   parts.push(m);
   parts.push(`hydrodynamics ${s.hydrodynamics}`);
   return parts.join(' · ');

@@ -11,8 +11,9 @@ export const LINK_TEXT_MAX = 200;
 
 /**
  * Build the page's view of the core's field list: `byPath` (path → field), `tree` (the nested
- * shape for `clean`), `defaults` (the default scenario, `wave` null: still water) and
- * `waveDefaults` (the fields of `wave` at their defaults, for a page that starts in a wave).
+ * shape for `clean`), `defaults` (the default scenario, `wave` null: still water),
+ * `waveDefaults` (the fields of `wave` at their defaults, for a page that starts in a wave)
+ * and `seaDefaults` (those of `sea_state`, for the sea-state choice).
  */
 export function buildSchema(fields) {
   if (!Array.isArray(fields) || fields.length === 0) throw new Error('the core gave no schema fields');
@@ -36,8 +37,9 @@ export function buildSchema(fields) {
     setAt(defaults, f.path, f.default === undefined ? null : structuredClone(f.default));
   }
   const waveDefaults = defaults.wave ?? null;
+  const seaDefaults = defaults.sea_state ?? null;
   for (const f of fields) if (f.kind === 'object') setAt(defaults, f.path, f.default ?? null);
-  return { fields, byPath, tree, defaults, waveDefaults };
+  return { fields, byPath, tree, defaults, waveDefaults, seaDefaults };
 }
 
 function nodeOf(f, prev) {

@@ -26,6 +26,8 @@ export const UI_SCHEMA = {
     moment_kn_m: numOpt, speedBy: oneOf('ms', 'kn'), waveValue: numOpt,
     sweep: { t: 'obj', fields: { from: num, to: num, step: num, full: { t: 'bool' } } },
     motions: { t: 'bool' }, hullFile: { t: 'str', max: 200, nullable: true },
+    probability: { t: 'obj', fields: { onsets: num, seeds: num, record_s: num, confidence: num } },
+    rollStats: { t: 'obj', fields: { seeds: num, record_s: num } },
   },
 };
 

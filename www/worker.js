@@ -34,6 +34,13 @@ const jobs = {
   probe: (m) => { hw.sweepPositions(m.scenario, [], false); return true; },
   sweepPositions: (m) => hw.sweepPositions(m.scenario, m.positions, m.full,
     (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
+  // The statistics of a sea state (probability.js): a share of a probability run split over
+  // the pool, the merge of the shares, the roll maxima without the moment.
+  probability: (m) => hw.probability(m.scenario, m.options,
+    (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
+  probabilityMerge: (m) => hw.probabilityMerge(m.parts),
+  rollStats: (m) => hw.rollStats(m.scenario, m.options,
+    (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
   // The paper's analyses (analyses.js).
   gmWave: (m) => hw.gmWave(m.scenario, m.options),
   spectrum: (m) => hw.spectrum(m.scenario),

@@ -1,0 +1,344 @@
+// The statistics of a sea state in the page (issue 16): the "Probability (sea state)" tab
+// runs the core's `probability` split over the workers' pool (engine.js Pool.probability:
+// each worker every realisation and its share of the onsets, merged by the core), with
+// progress across the pool and a Cancel that stops every worker; it prices the run first
+// (`estimateCost`) and asks before a long one. It shows the probabilities at the thresholds
+// with their intervals, the histogram of the dynamic angle, the exceedance curve with its
+// confidence band and the convergence with the number of samples. The "Roll statistics" tab
+// runs `rollStats` (no moment) in a worker of its own. The options live in the link's page
+// settings (session.ui.probability, session.ui.rollStats). Only textContent reaches the page.
+import { session } from './session.js';
+import { Engine, Pool, Cancelled } from './engine.js';
+import * as charts from './charts.js';
+import { explain, message } from './messages.js';
+import { readForm, saveState, fmt } from './form.js';
+import { numberBox, caseCaption } from './results.js';
+import { checkOptions, PROBABILITY_RANGES, ROLL_STATS_RANGES } from './sea.js';
+import { WASM_SLOWER } from './runs.js';
+
+const $ = (id) => document.getElementById(id);
+
+/**
+ * Expected time in the page (s) above which a probability run waits for the visitor's yes:
+ * 30 s. A run the visitor starts is asked for, unlike a linked case (runs.js asks above
+ * 5 s), so only a wait long enough to want to change the options first is asked about.
+ */
+export const ASK_ABOVE_S = 30;
+
+const EMPTY = {
+  hist: 'Press “Compute the probability” (in a sea state) to see the dynamic angle’s histogram',
+  exceed: 'The probability of exceeding each angle, with its confidence band, shows here',
+  conv: 'How the estimates converge with the number of samples shows here',
+};
+const OPTION_INPUTS = { onsets: 'prob-onsets', seeds: 'prob-seeds', record_s: 'prob-record', confidence: 'prob-confidence' };
+const RS_INPUTS = { seeds: 'rs-seeds', record_s: 'rs-record' };
+
+let pool = null;
+let rsEngine = null;
+/** The last probability shown: {scenario, options, result, workers, seconds, caption}. */
+let shown = null;
+let rsShown = null;
+
+/** Probabilities as a person reads them: 0.034, 2.0e-4, 0 and 1 exactly. */
+export function pText(p) {
+  if (p === 0 || p === 1) return String(p);
+  if (p >= 0.01) return p.toFixed(3);
+  return p.toExponential(1);
+}
+
+/** The options typed into `inputs` ({option: input id}) as numbers (NaN when not one). */
+function readOptions(inputs) {
+  const o = {};
+  for (const [k, id] of Object.entries(inputs)) {
+    const t = $(id).value.trim().replace(',', '.');
+    o[k] = t === '' ? NaN : Number(t);
+  }
+  return o;
+}
+
+function showOptionErrors(inputs, bad) {
+  for (const [k, id] of Object.entries(inputs)) {
+    const b = bad.find(([name]) => name === k);
+    $(`${id}-msg`).textContent = b ? b[1] : '';
+    if (b) $(id).setAttribute('aria-invalid', 'true'); else $(id).removeAttribute('aria-invalid');
+  }
+}
+
+/** The options of the page settings (else the core's defaults) into the boxes. */
+export function showOptions() {
+  const d = session.options.probability;
+  const p = { ...d, ...(session.ui?.probability || {}) };
+  for (const [k, id] of Object.entries(OPTION_INPUTS)) $(id).value = String(p[k]);
+  const r = { ...session.options.roll_stats, ...(session.ui?.rollStats || {}) };
+  for (const [k, id] of Object.entries(RS_INPUTS)) $(id).value = String(r[k]);
+}
+
+/** Keep the options typed in the page settings (the link), when they are valid. */
+function keepOptions() {
+  const o = readOptions(OPTION_INPUTS);
+  const bad = checkOptions(o, PROBABILITY_RANGES);
+  showOptionErrors(OPTION_INPUTS, bad);
+  const r = readOptions(RS_INPUTS);
+  const badR = checkOptions(r, ROLL_STATS_RANGES);
+  showOptionErrors(RS_INPUTS, badR);
+  if (!bad.length) session.ui.probability = o;
+  if (!badR.length) session.ui.rollStats = r;
+  saveState(readForm());
+}
+
+/** The case of the form for a sea-state statistic, or null with the reason in `msg`. */
+function seaCase(ctx, msg, what) {
+  const f = ctx.currentCase();
+  if (f.errors.length) {
+    msg.textContent = `Check the highlighted fields of the form first: ${f.errors.map(([, m]) => m).join('; ')}.`;
+    return null;
+  }
+  if (!f.scenario.sea_state) {
+    msg.textContent = `${what} needs a sea state: choose “sea state (irregular)” under Sea, then compute.`;
+    return null;
+  }
+  return f;
+}
+
+/** The caption of a downloaded chart of this tab, or null when it shows nothing. */
+export function probabilityCaption(canvas) {
+  if (!canvas.startsWith('chart-prob-') || !shown) return null;
+  return shown.caption;
+}
+
+/** Show a core error by the box it names, or above the button. */
+function showError(e, msg, inputs) {
+  const x = explain(message(e));
+  const m = /field `(onsets|seeds|record_s|confidence)`/.exec(x.precise);
+  if (m && inputs[m[1]]) {
+    $(`${inputs[m[1]]}-msg`).textContent = x.text;
+    $(inputs[m[1]]).setAttribute('aria-invalid', 'true');
+  }
+  msg.textContent = x.text;
+  msg.title = x.precise !== x.text ? `heelwave core: ${x.precise}` : '';
+}
+
+/** Wire both tabs. `ctx`: module (the compiled core), currentCase() of the form. */
+export function setupProbability(ctx) {
+  for (const [k, id] of [['hist', 'chart-prob-hist'], ['exceed', 'chart-prob-exceed'], ['conv', 'chart-prob-conv']]) charts.draw(id, null, EMPTY[k]);
+  showOptions();
+  for (const id of [...Object.values(OPTION_INPUTS), ...Object.values(RS_INPUTS)]) $(id).addEventListener('input', keepOptions);
+
+  const msg = $('prob-msg');
+  const st = $('prob-status');
+  const button = $('run-prob');
+  const cancelButton = $('cancel-prob');
+  const box = $('prob-progress-box');
+  const bar = $('prob-progress');
+  const label = $('prob-progress-label');
+
+  function busy(on) {
+    button.disabled = on;
+    cancelButton.disabled = !on;
+    box.hidden = !on;
+    st.className = on ? 'ana-status busy' : 'ana-status';
+  }
+
+  async function start() {
+    if (button.disabled) return;
+    msg.textContent = '';
+    msg.title = '';
+    $('prob-ask').hidden = true;
+    const f = seaCase(ctx, msg, 'The probability of a dynamic angle');
+    if (!f) return;
+    const typed = readOptions(OPTION_INPUTS);
+    const bad = checkOptions(typed, PROBABILITY_RANGES);
+    showOptionErrors(OPTION_INPUTS, bad);
+    if (bad.length) { msg.textContent = 'Check the options above the button.'; $(OPTION_INPUTS[bad[0][0]]).focus(); return; }
+    const options = { ...typed, thresholds_deg: [], downflooding_deg: f.scenario.criteria?.downflooding_angle_deg ?? null };
+    const workers = Pool.probabilityWorkers(options);
+    busy(true);
+    st.textContent = 'Pricing the run…';
+    let est = null;
+    try {
+      pool ??= new Pool(ctx.module);
+      est = await pool.size(1)[0].call('estimate', { command: 'probability', scenario: f.scenario, options });
+    } catch (e) {
+      busy(false);
+      st.textContent = '';
+      if (!(e instanceof Cancelled)) showError(e, msg, OPTION_INPUTS);
+      else msg.textContent = 'Stopped.';
+      return;
+    }
+    // Each worker runs every realisation and its share of the branches: the realisations are
+    // not shared out, the branches are (about 1/(onsets + 1) of the work is a realisation).
+    const shareOfRuns = (1 + options.onsets / workers) / (1 + options.onsets);
+    const seconds = est.seconds * WASM_SLOWER * shareOfRuns;
+    if (!est.within_limit) {
+      busy(false);
+      st.textContent = '';
+      msg.textContent = `This run is more than the page computes at once (about ${Math.round(est.seconds)} s of computing; the limit is ${Math.round(est.limit_s)} s): use fewer onsets or realisations, a shorter record, or fewer wave components.`;
+      return;
+    }
+    const go = () => run(f, options, seconds);
+    if (seconds > ASK_ABOVE_S) {
+      busy(false);
+      st.textContent = '';
+      const shown = seconds < 100 ? Math.round(seconds) : Math.round(seconds / 10) * 10;
+      $('prob-ask-text').textContent = `This run will take about ${shown} s on ${workers} worker${workers > 1 ? 's' : ''} `
+        + `(${options.onsets.toLocaleString('en-GB')} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s, `
+        + `${est.runs.toLocaleString('en-GB')} runs); start it?`;
+      $('prob-ask').hidden = false;
+      $('prob-ask-yes').onclick = () => { $('prob-ask').hidden = true; busy(true); go(); };
+      $('prob-ask-no').onclick = () => { $('prob-ask').hidden = true; st.textContent = 'Not run.'; };
+      $('prob-ask-yes').focus({ preventScroll: true });
+      return;
+    }
+    go();
+  }
+
+  async function run(f, options, seconds) {
+    const total = options.onsets * options.seeds;
+    bar.max = total;
+    bar.value = 0;
+    const workers = Pool.probabilityWorkers(options);
+    label.textContent = `0 of ${total} onsets`;
+    st.textContent = `Running the realisations on ${workers} worker${workers > 1 ? 's' : ''} (about ${Math.max(1, Math.round(seconds))} s)…`;
+    const t0 = performance.now();
+    try {
+      pool ??= new Pool(ctx.module);
+      const { result } = await pool.probability(f.scenario, options, (done) => {
+        bar.value = done;
+        label.textContent = `${done} of ${total} onsets`;
+        st.textContent = `Branching from the realisations: ${done} of ${total} onsets done…`;
+      });
+      const s = (performance.now() - t0) / 1000;
+      const caption = `${caseCaption(f, null, null)} · probability: ${options.onsets} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s`;
+      shown = { scenario: f.scenario, options, result, workers, seconds: s, caption, key: JSON.stringify([f.scenario, options]) };
+      session.probability = shown;
+      show(shown);
+      st.dataset.done = `Done in ${fmt(s, 1)} s on ${workers} worker${workers > 1 ? 's' : ''}.`;
+      st.textContent = st.dataset.done;
+    } catch (e) {
+      st.textContent = '';
+      if (e instanceof Cancelled) { msg.textContent = 'Cancelled: every worker was stopped. The last result (if any) is kept.'; }
+      else { pool?.terminate(); pool = null; showError(e, msg, OPTION_INPUTS); }
+    } finally {
+      busy(false);
+      markStale();
+    }
+  }
+
+  button.addEventListener('click', start);
+  $('prob-rerun').addEventListener('click', start);
+  cancelButton.addEventListener('click', () => { pool?.terminate(); pool = null; });
+
+  // ---------------------------------------------------------- roll statistics
+  const rsMsg = $('rollstats-msg');
+  const rsSt = $('rollstats-status');
+  const rsButton = $('run-rollstats');
+  const rsCancel = $('cancel-rollstats');
+  rsButton.addEventListener('click', async () => {
+    if (rsButton.disabled) return;
+    rsMsg.textContent = '';
+    const f = seaCase(ctx, rsMsg, 'Roll statistics');
+    if (!f) return;
+    const options = readOptions(RS_INPUTS);
+    const bad = checkOptions(options, ROLL_STATS_RANGES);
+    showOptionErrors(RS_INPUTS, bad);
+    if (bad.length) { rsMsg.textContent = 'Check the options above the button.'; return; }
+    rsButton.disabled = true;
+    rsCancel.disabled = false;
+    rsSt.className = 'ana-status busy';
+    rsSt.textContent = 'Running the realisations without the moment…';
+    const t0 = performance.now();
+    try {
+      rsEngine = rsEngine && !rsEngine.dead ? rsEngine : new Engine(ctx.module);
+      const r = await rsEngine.call('rollStats', { scenario: f.scenario, options }, (done, total) => {
+        rsSt.textContent = `Realisation ${done} of ${total} done…`;
+      });
+      rsShown = { scenario: JSON.stringify(f.scenario), result: r };
+      showRollStats(r);
+      rsSt.className = 'ana-status';
+      rsSt.textContent = `Done in ${fmt((performance.now() - t0) / 1000, 1)} s.`;
+    } catch (e) {
+      rsSt.className = 'ana-status';
+      rsSt.textContent = '';
+      if (e instanceof Cancelled) rsMsg.textContent = 'Cancelled.';
+      else showError(e, rsMsg, RS_INPUTS);
+    } finally {
+      rsButton.disabled = false;
+      rsCancel.disabled = true;
+    }
+  });
+  rsCancel.addEventListener('click', () => { rsEngine?.terminate(); rsEngine = null; });
+
+  const form = $('form');
+  for (const ev of ['input', 'change']) form.addEventListener(ev, () => setTimeout(markStale, 0));
+}
+
+/** Mark the shown results stale when the form (or the options) changed since. */
+function markStale() {
+  const f = readForm();
+  const p = session.ui?.probability;
+  const stale = !!shown && (JSON.stringify(f.scenario) !== JSON.stringify(shown.scenario)
+    || (p && ['onsets', 'seeds', 'record_s', 'confidence'].some((k) => p[k] !== shown.options[k])));
+  $('prob-stale').hidden = !stale;
+  $('panel-prob').classList.toggle('is-stale', stale);
+  const rsStale = !!rsShown && JSON.stringify(f.scenario) !== rsShown.scenario;
+  if (rsStale && !$('run-rollstats').disabled) $('rollstats-status').textContent = 'The inputs changed since: compute again for the current case.';
+}
+
+function show({ result: r, workers, seconds }) {
+  const dl = $('prob-numbers');
+  dl.replaceChildren();
+  const n = r.dynamic_angle_deg.length;
+  const live = r.dynamic_angle_deg.filter((_, i) => !r.capsized[i]);
+  const sorted = [...live].sort((a, b) => a - b);
+  const median = sorted.length ? sorted[Math.floor((sorted.length - 1) / 2)] : null;
+  numberBox(dl, 'Samples', `${n} (${r.onsets} onsets × ${r.seeds.length})`, '', { text: true, key: true });
+  numberBox(dl, 'Median dynamic angle', median, '°', { key: true });
+  numberBox(dl, 'Largest of the samples', sorted.length ? sorted[sorted.length - 1] : null, '°');
+  numberBox(dl, 'Still-water energy balance', r.energy_balance_dynamic_angle_deg, '°');
+  const caps = r.capsized.filter(Boolean).length;
+  numberBox(dl, 'Capsizes', `${caps}`, '', { over: caps > 0 });
+  numberBox(dl, 'Slot', r.slot_s, 's');
+  numberBox(dl, 'Time', `${fmt(seconds, 1)} s on ${workers} worker${workers > 1 ? 's' : ''}`, '', { text: true });
+
+  const rows = $('prob-rows');
+  rows.replaceChildren();
+  for (const e of r.exceedance) {
+    const tr = document.createElement('tr');
+    const cells = [e.name, `${fmt(e.threshold_deg, 1)}°`, `${e.exceed} of ${e.n}`, pText(e.probability),
+      `${pText(e.lower)} – ${pText(e.upper)} (${Math.round(100 * e.confidence)} %)`];
+    for (const c of cells) { const td = document.createElement('td'); td.textContent = c; tr.append(td); }
+    tr.dataset.threshold = e.name;
+    rows.append(tr);
+  }
+  $('prob-table').hidden = false;
+
+  const notes = $('prob-notes');
+  notes.replaceChildren();
+  const lines = [...r.notes];
+  if (r.slot_s < 3 * r.natural_roll_period_s) {
+    lines.unshift(`Each onset has a slot of ${fmt(r.slot_s, 1)} s, less than three natural roll periods (${fmt(3 * r.natural_roll_period_s, 1)} s): neighbouring onsets meet much the same roll, so the samples are not independent and the intervals are narrower than they should be. Use a longer record, or more realisations instead of more onsets.`);
+  }
+  if (r.no_peak) lines.unshift(`${r.no_peak} branch${r.no_peak > 1 ? 'es' : ''} ended without a peak: the sample is the largest roll towards the moment.`);
+  lines.push(`Sea: Hs ${fmt(r.sea_state.hs_m, 2)} m of the discretised sea, ${r.sea_state.components?.length ?? '—'} components, seeds ${r.seeds.join(', ')}; hydrodynamics: ${r.hydrodynamics}.`);
+  for (const t of lines) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
+
+  charts.draw('chart-prob-hist', { p: r }, EMPTY.hist);
+  charts.draw('chart-prob-exceed', { p: r }, EMPTY.exceed);
+  charts.draw('chart-prob-conv', { p: r }, EMPTY.conv);
+}
+
+function showRollStats(r) {
+  const dl = $('rollstats-numbers');
+  dl.replaceChildren();
+  numberBox(dl, 'Largest roll in an hour (Weibull)', r.weibull.largest_in_an_hour_deg, '°', { key: true });
+  numberBox(dl, 'Largest roll in an hour (Rayleigh)', r.rayleigh.largest_in_an_hour_deg, '°', { key: true });
+  numberBox(dl, 'Significant roll amplitude', r.significant_roll_amplitude_deg, '°');
+  numberBox(dl, 'Largest roll observed', r.largest_observed_deg, '°');
+  numberBox(dl, 'Roll maxima', `${r.maxima_deg.length} in ${fmt(r.analysed_s, 0)} s`, '', { text: true });
+  numberBox(dl, 'Mean roll', r.mean_roll_deg, '°', { digits: 2 });
+  numberBox(dl, 'Zero-upcrossing period of roll', r.tz_s, 's');
+  numberBox(dl, 'Weibull shape', r.weibull.shape, '', { digits: 2 });
+  const notes = $('rollstats-notes');
+  notes.replaceChildren();
+  for (const t of [...r.notes, `hydrodynamics: ${r.hydrodynamics}`]) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
+}

@@ -1,0 +1,148 @@
+// The sea-state part of the form on the DOM (sea.js holds the pure parts): the `sea_state`
+// fields made from the core's schema (label, unit, range, default, description), reading them
+// into the scenario, writing a scenario's sea back, which fields a spectrum shows, and the
+// line under them (what the sea is). Only textContent reaches the page.
+import { session } from './session.js';
+import { rangeText } from './schema.js';
+import { fieldId } from './officer.js';
+import {
+  SEA_LABELS, SEA_HINTS, SPECTRUM_LABELS, SHOWN, SEA_NUMBERS, SEA_MORE, parseComponents, componentsText,
+} from './sea.js';
+
+const $ = (id) => document.getElementById(id);
+
+function spec(path) {
+  const f = session.schema.byPath.get(path);
+  if (!f) throw new Error(`the core's schema has no field ${path}`);
+  return f;
+}
+
+/** One field made from the schema: label (with its hint), input or select, unit, message. */
+function makeField(path) {
+  const f = spec(path);
+  const id = fieldId(path);
+  const div = document.createElement('div');
+  div.className = 'field';
+  div.id = `f-${id}`;
+  const label = document.createElement('label');
+  label.htmlFor = id;
+  label.textContent = SEA_LABELS[path] || path;
+  if (SEA_HINTS[path]) { const h = document.createElement('span'); h.className = 'hint'; h.textContent = ` ${SEA_HINTS[path]}`; label.append(h); }
+  label.title = f.description;
+  const msg = document.createElement('p');
+  msg.className = 'msg'; msg.id = `${id}-msg`;
+  if (f.kind === 'choice') {
+    const sel = document.createElement('select');
+    sel.id = id; sel.setAttribute('aria-describedby', msg.id);
+    for (const c of f.choices) { const o = document.createElement('option'); o.value = c; o.textContent = SPECTRUM_LABELS[c] || c; sel.append(o); }
+    div.append(label, sel, msg);
+    return div;
+  }
+  const iu = document.createElement('div');
+  iu.className = 'iu';
+  const input = document.createElement('input');
+  input.id = id; input.inputMode = path === 'sea_state.seed' || path === 'sea_state.component_count' ? 'numeric' : 'decimal';
+  input.setAttribute('aria-describedby', msg.id);
+  input.placeholder = f.default != null ? String(f.default) : (f.optional ? 'from the spectrum' : '');
+  input.title = `${f.description} (${rangeText(f)})`;
+  const unit = document.createElement('span');
+  unit.className = 'unit'; unit.textContent = f.unit || '–';
+  iu.append(input, unit);
+  div.append(label, iu, msg);
+  return div;
+}
+
+/** Make the sea-state fields from the core's schema (app.js, at start-up). */
+export function buildSeaFields() {
+  $('sea-spectrum-box').append(makeField('sea_state.spectrum'));
+  const main = $('sea-main-fields');
+  const period = $('f-sea-period');
+  for (const p of SEA_NUMBERS) {
+    const el = makeField(p);
+    if (p === 'sea_state.hs_m') main.insertBefore(el, period); else main.append(el);
+  }
+  const more = $('sea-more-fields');
+  for (const p of SEA_MORE) more.append(makeField(p));
+}
+
+/** The sea's defaults: the core's, with what the case had (`session.base`). */
+function seaBase() {
+  return { ...structuredClone(session.schema.seaDefaults), ...(structuredClone(session.base?.sea_state) || {}) };
+}
+
+/**
+ * Read the sea-state fields into `s.sea_state` with the form's number reader `num(id,
+ * path, {optional})`; errors of the components go onto `errors`. `heading` is the
+ * heading radio's value (deg).
+ */
+export function readSea(s, num, errors, heading) {
+  const sea = seaBase();
+  const spectrum = $(fieldId('sea_state.spectrum')).value;
+  sea.spectrum = spectrum;
+  sea.heading_deg = heading;
+  const wholeOk = (id, v) => {
+    if (v !== null && !Number.isInteger(v)) { errors.push([id, 'must be a whole number']); return null; }
+    return v;
+  };
+  if (spectrum === 'components') {
+    const { components, errors: bad } = parseComponents($('sea-state-components').value, spec('sea_state.components').items);
+    if (bad.length) errors.push(['sea-state-components', bad.slice(0, 3).join('; ')]);
+    else if (!components.length) errors.push(['sea-state-components', 'give at least one component: amplitude (m), ω (rad/s), phase (deg)']);
+    sea.components = components;
+    return (s.sea_state = sea);
+  }
+  sea.components = [];
+  for (const p of SHOWN[spectrum]) {
+    const id = fieldId(p);
+    const f = spec(p);
+    const key = p.split('.')[1];
+    const v = num(id, p, { optional: f.optional });
+    if (key === 'seed' || key === 'component_count') sea[key] = wholeOk(id, v) ?? sea[key];
+    else if (f.optional) sea[key] = v;
+    else if (v !== null) sea[key] = v;
+  }
+  const by = $('sea-period-by').value;
+  const t = num('sea-period', by === 'tp' ? 'sea_state.tp_s' : 'sea_state.tz_s');
+  sea.tp_s = by === 'tp' ? t : null;
+  sea.tz_s = by === 'tz' ? t : null;
+  return (s.sea_state = sea);
+}
+
+const show = (v) => (v === null || v === undefined ? '' : String(v));
+
+/** Write a scenario's sea (or the core's default sea) into the fields. */
+export function writeSea(sea) {
+  const v = { ...structuredClone(session.schema.seaDefaults), ...(sea || {}) };
+  $(fieldId('sea_state.spectrum')).value = v.spectrum;
+  for (const p of [...SEA_NUMBERS, ...SEA_MORE]) $(fieldId(p)).value = show(v[p.split('.')[1]]);
+  const byTz = v.tp_s == null && v.tz_s != null;
+  $('sea-period-by').value = byTz ? 'tz' : 'tp';
+  $('sea-period').value = show(byTz ? v.tz_s : (v.tp_s ?? session.schema.seaDefaults.tp_s));
+  $('sea-state-components').value = componentsText(v.components);
+}
+
+/** Show the fields of the spectrum chosen. */
+export function seaVisibility() {
+  const spectrum = $(fieldId('sea_state.spectrum')).value;
+  const shown = new Set(SHOWN[spectrum]);
+  for (const p of [...SEA_NUMBERS, ...SEA_MORE]) $(`f-${fieldId(p)}`).hidden = !shown.has(p);
+  $('f-sea-period').hidden = spectrum === 'components';
+  $('f-sea-state-components').hidden = spectrum !== 'components';
+  $('sea-more').hidden = spectrum === 'components';
+}
+
+/** The line under the sea fields: what the discretised sea will be. */
+export function seaInfo(sea, fmt) {
+  if (!sea) { $('sea-info').textContent = ''; return; }
+  if (sea.spectrum === 'components') {
+    const a = sea.components.reduce((m, c) => m + c.amplitude_m * c.amplitude_m, 0);
+    $('sea-info').textContent = sea.components.length
+      ? `${sea.components.length} component${sea.components.length > 1 ? 's' : ''} · Hs = 4√m0 = ${fmt(4 * Math.sqrt(a / 2), 2)} m · one component is a regular wave of height 2a`
+      : '';
+    return;
+  }
+  const tp = sea.tp_s;
+  const tpText = tp != null ? `Tp ${fmt(tp, 2)} s: ωp = ${fmt((2 * Math.PI) / tp, 3)} rad/s, λp = ${fmt((9.81 * tp * tp) / (2 * Math.PI), 0)} m` : `Tz ${fmt(sea.tz_s, 2)} s`;
+  $('sea-info').textContent = `Hs ${fmt(sea.hs_m, 2)} m · ${tpText} · ${sea.component_count} components · seed ${sea.seed}. `
+    + 'The roll chart and the dynamic angle are of this one realisation: the Analyses’ “Probability” tab gives the distribution over many onsets.';
+}
