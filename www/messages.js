@@ -98,6 +98,8 @@ const PLAIN = [
     (m) => `The ${m[1] === 'sweep' ? 'crest sweep' : m[1]} needs a regular wave or still water: in a sea state the crest at the onset is a matter of chance. Use “Probability” under Analyses for the dynamic angle’s distribution, or choose a regular wave.`],
   [/`sea_state` = null: (probability|roll-stats) needs an irregular sea/, 'sea',
     (m) => `${m[1] === 'probability' ? 'The probability of a dynamic angle' : 'Roll statistics'} needs a sea state: choose “sea state (irregular)” under Sea first.`],
+  [/explicit components have no random phases: use one seed/, null,
+    () => 'Explicit wave components have no random phases, so every realisation would be the same sea: set the realisations to 1.'],
   [/the roll stays at zero: in a long-crested head or following sea/, 'heel0',
     () => 'The upright ship does not roll in a head or following sea unless something starts it (the wave can only pump a roll that is there): give an initial heel of a few degrees, or use the probability with the moment.'],
   [/`hydrodynamics` = [^:]+: panel-code results are read from files by the command line/, 'hydro',

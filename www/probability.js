@@ -157,7 +157,10 @@ export function setupProbability(ctx) {
     let est = null;
     try {
       pool ??= new Pool(ctx.module);
-      est = await pool.size(1)[0].call('estimate', { command: 'probability', scenario: f.scenario, options });
+      // Priced as one worker's share (what each worker runs, and what the core's work limit
+      // is checked on in each): the shares run side by side.
+      const share = workers > 1 ? { ...options, part: { index: 0, count: workers } } : options;
+      est = await pool.size(1)[0].call('estimate', { command: 'probability', scenario: f.scenario, options: share });
     } catch (e) {
       busy(false);
       st.textContent = '';
@@ -165,14 +168,11 @@ export function setupProbability(ctx) {
       else msg.textContent = 'Stopped.';
       return;
     }
-    // Each worker runs every realisation and its share of the branches: the realisations are
-    // not shared out, the branches are (about 1/(onsets + 1) of the work is a realisation).
-    const shareOfRuns = (1 + options.onsets / workers) / (1 + options.onsets);
-    const seconds = est.seconds * WASM_SLOWER * shareOfRuns;
+    const seconds = est.seconds * WASM_SLOWER;
     if (!est.within_limit) {
       busy(false);
       st.textContent = '';
-      msg.textContent = `This run is more than the page computes at once (about ${Math.round(est.seconds)} s of computing; the limit is ${Math.round(est.limit_s)} s): use fewer onsets or realisations, a shorter record, or fewer wave components.`;
+      msg.textContent = `This run is more than the page computes at once (about ${Math.round(est.seconds)} s of computing for each of ${workers} worker${workers > 1 ? 's' : ''}; the limit is ${Math.round(est.limit_s)} s): use fewer onsets or realisations, a shorter record, or fewer wave components.`;
       return;
     }
     const go = () => run(f, options, seconds);
@@ -181,8 +181,8 @@ export function setupProbability(ctx) {
       st.textContent = '';
       const shown = seconds < 100 ? Math.round(seconds) : Math.round(seconds / 10) * 10;
       $('prob-ask-text').textContent = `This run will take about ${shown} s on ${workers} worker${workers > 1 ? 's' : ''} `
-        + `(${options.onsets.toLocaleString('en-GB')} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s, `
-        + `${est.runs.toLocaleString('en-GB')} runs); start it?`;
+        + `(${options.onsets.toLocaleString('en-GB')} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s `
+        + `on ${est.panels.toLocaleString('en-GB')} panels); start it?`;
       $('prob-ask').hidden = false;
       $('prob-ask-yes').onclick = () => { $('prob-ask').hidden = true; busy(true); go(); };
       $('prob-ask-no').onclick = () => { $('prob-ask').hidden = true; st.textContent = 'Not run.'; };
@@ -304,12 +304,13 @@ function show({ result: r, workers, seconds }) {
   rows.replaceChildren();
   for (const e of r.exceedance) {
     const tr = document.createElement('tr');
-    const cells = [e.name, `${fmt(e.threshold_deg, 1)}°`, `${e.exceed} of ${e.n}`, pText(e.probability),
-      `${pText(e.lower)} – ${pText(e.upper)} (${Math.round(100 * e.confidence)} %)`];
+    const name = /°$/.test(e.name) ? e.name : `${e.name} ${fmt(e.threshold_deg, 1)}°`;
+    const cells = [name, `${e.exceed} of ${e.n}`, pText(e.probability), `${pText(e.lower)} – ${pText(e.upper)}`];
     for (const c of cells) { const td = document.createElement('td'); td.textContent = c; tr.append(td); }
     tr.dataset.threshold = e.name;
     rows.append(tr);
   }
+  $('prob-interval-h').textContent = `${Math.round(100 * (r.exceedance[0]?.confidence ?? 0.95))} % interval`;
   $('prob-table').hidden = false;
 
   const notes = $('prob-notes');
@@ -319,7 +320,7 @@ function show({ result: r, workers, seconds }) {
     lines.unshift(`Each onset has a slot of ${fmt(r.slot_s, 1)} s, less than three natural roll periods (${fmt(3 * r.natural_roll_period_s, 1)} s): neighbouring onsets meet much the same roll, so the samples are not independent and the intervals are narrower than they should be. Use a longer record, or more realisations instead of more onsets.`);
   }
   if (r.no_peak) lines.unshift(`${r.no_peak} branch${r.no_peak > 1 ? 'es' : ''} ended without a peak: the sample is the largest roll towards the moment.`);
-  lines.push(`Sea: Hs ${fmt(r.sea_state.hs_m, 2)} m of the discretised sea, ${r.sea_state.components?.length ?? '—'} components, seeds ${r.seeds.join(', ')}; hydrodynamics: ${r.hydrodynamics}.`);
+  lines.push(`Realisations: the seed${r.seeds.length > 1 ? "s" : ""} ${r.seeds.join(', ')} of the sea (Hs ${fmt(r.sea_state.hs_m, 2)} m as discretised, ${r.sea_state.components} components); hydrodynamics: ${r.hydrodynamics}.`);
   for (const t of lines) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
 
   charts.draw('chart-prob-hist', { p: r }, EMPTY.hist);

@@ -207,7 +207,8 @@ pub fn draw_angle_histogram<DB: DrawingBackend>(
         )
     };
     with_legend(area, style, &entries, |top| {
-        let mut chart = frame.build(top, style)?;
+        // The grid first, the bars over it.
+        let mut chart = frame.draw(top, style)?;
         chart
             .draw_series(edges.windows(2).zip(counts).map(|(w, c)| {
                 Rectangle::new(
@@ -221,7 +222,6 @@ pub fn draw_angle_histogram<DB: DrawingBackend>(
                 Rectangle::new([(w[0], 0.0), (w[1], *c as f64)], style.stroke(WHITE, 1.0))
             }))
             .map_err(err)?;
-        frame.draw_axes(&mut chart, style)?;
         let y1 = top_count * 1.12;
         for (k, a, _) in &marks {
             chart
@@ -330,6 +330,30 @@ pub fn draw_exceedance<DB: DrawingBackend>(
             ),
         ));
     }
+    let beyond: Vec<String> = p
+        .exceedance
+        .iter()
+        .filter(|e| e.threshold_deg < x0 || e.threshold_deg > x1)
+        .map(|e| {
+            if e.exceed == 0 {
+                format!("{} P ≤ {}", e.name, p_label(&e.upper))
+            } else {
+                format!(
+                    "{} P {} [{}, {}]",
+                    e.name,
+                    p_label(&e.probability),
+                    p_label(&e.lower),
+                    p_label(&e.upper)
+                )
+            }
+        })
+        .collect();
+    if !beyond.is_empty() {
+        entries.push((
+            Mark::Line(WHITE, 1.0),
+            format!("off the chart: {}", beyond.join(", ")),
+        ));
+    }
     let caption = fit_caption(
         area,
         style,
@@ -435,13 +459,13 @@ pub fn draw_convergence<DB: DrawingBackend>(
             )
         })
         .collect();
+    // Thresholds no sample passed share one curve: the upper end of their interval, falling
+    // as the samples grow (what can be claimed from zero exceedances).
+    let never_k = p.exceedance.iter().position(|e| e.exceed == 0);
     if !never.is_empty() {
         entries.push((
-            Mark::Line(WHITE, 1.0),
-            format!(
-                "never exceeded: {} (P ≤ upper end, table)",
-                never.join(", ")
-            ),
+            Mark::Dashed(GREY, 2.0),
+            format!("upper end where none exceeded: {}", never.join(", ")),
         ));
     }
     let caption = fit_caption(
@@ -503,6 +527,21 @@ pub fn draw_convergence<DB: DrawingBackend>(
             .bold_line_style(RGBColor(210, 210, 210))
             .draw()
             .map_err(err)?;
+        if let Some(c) = never_k.and_then(|k| p.convergence.get(k)) {
+            let pts: Vec<(f64, f64)> =
+                c.n.iter()
+                    .zip(&c.upper)
+                    .map(|(m, y)| (*m as f64, *y))
+                    .collect();
+            chart
+                .draw_series(DashedLineSeries::new(
+                    pts,
+                    style.ipx(7.0),
+                    style.ipx(4.0),
+                    style.stroke(GREY, 2.0),
+                ))
+                .map_err(err)?;
+        }
         for &k in &shown {
             let Some(c) = p.convergence.get(k) else {
                 continue;

@@ -176,10 +176,11 @@ test('a small probability run on the pool: histogram and exceedance with its ban
   // The table of the thresholds shows the same numbers.
   const rows = await page.$$eval('#prob-rows tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
   const names = rows.map((x) => x[0]);
-  for (const n of ['30°', '40°', 'deck edge', 'vanishing']) assert.ok(names.includes(n), names.join(', '));
+  for (const n of ['30°', '40°', /^deck edge \d+[.,]\d°$/, /^vanishing \d+[.,]\d°$/]) assert.ok(names.some((x) => (n instanceof RegExp ? n.test(x) : x === n)), `${n} in ${names.join(', ')}`);
   const row30 = rows[names.indexOf('30°')];
   const e30 = direct.exceedance.find((e) => e.name === '30°');
-  assert.equal(row30[2], `${e30.exceed} of 12`);
+  assert.equal(row30[1], `${e30.exceed} of 12`);
+  assert.equal(await page.textContent('#prob-interval-h'), '90 % interval');
   // The charts: the histogram, the exceedance with its shaded band, the convergence.
   for (const id of ['chart-prob-hist', 'chart-prob-exceed', 'chart-prob-conv']) {
     assert.ok(await nonBlankPixels(page, id) > 2000, `${id} drawn`);
