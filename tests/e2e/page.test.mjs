@@ -375,13 +375,25 @@ test('a light link still runs at once, without a question', { timeout: 60000 }, 
 });
 
 test('every field of the core\'s schema survives a link through the form (phase_at_g_deg too)', { timeout: 120000 }, async () => {
-  const cases = everyFieldCases(hw.schema().fields);
+  const [a, b] = everyFieldCases(hw.schema().fields);
+  // A scenario has a regular wave or a sea state, not both (the core refuses both): the
+  // regular wave, then the sea state from a spectrum (Tp given: Tz is not used then, and
+  // the form keeps one of them) and from explicit components (the spectrum's fields kept
+  // as the link gave them).
+  const spectrum = structuredClone(b);
+  const listed = structuredClone(b);
+  a.sea_state = null;
+  spectrum.wave = null;
+  Object.assign(spectrum.sea_state, { spectrum: 'jonswap', components: [], tz_s: null, heading_deg: 0 });
+  listed.wave = null;
+  Object.assign(listed.sea_state, { spectrum: 'components', heading_deg: 0 });
+  const cases = [a, spectrum, listed];
   for (const [k, s] of cases.entries()) {
     // The form offers head and following sea only (the core refuses other headings).
-    s.wave.heading_deg = 0;
+    if (s.wave) s.wave.heading_deg = 0;
     const ui = {
       loadBy: s.loading.draft_m != null ? 'draft' : 'displacement', waveBy: k ? 'length' : 'period',
-      heightBy: s.wave.height_m != null ? 'height' : 'steepness', momentBy: s.heeling.lever_m != null ? 'lever' : 'angle',
+      heightBy: s.wave?.height_m != null ? 'height' : 'steepness', momentBy: s.heeling.lever_m != null ? 'lever' : 'angle',
     };
     const hash = `#s=${encodeURIComponent(JSON.stringify(s))}&ui=${encodeURIComponent(JSON.stringify(ui))}`;
     const { page, done } = await openPage({ url: `${server.url}${hash}` });
