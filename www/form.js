@@ -439,6 +439,8 @@ export function updateVisibility() {
   $('sea-fields').hidden = radio('sea') !== 'irregular';
   $('heading-group').hidden = radio('sea') === 'still';
   seaVisibility();
+  // In a sea from a spectrum the moment comes on at the end of the start-up: no crest rule.
+  $('f-crest').hidden = radio('sea') === 'irregular' && $('sea-state-spectrum').value !== 'components';
   officerVisibility();
   $('f-pulse').hidden = radio('shape') !== 'pulse';
   $('f-mesh-stations').hidden = !($('hull').value === FILE_OPTION && isMeshFile(session.loadedFile?.name));

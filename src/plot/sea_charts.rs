@@ -348,11 +348,14 @@ pub fn draw_exceedance<DB: DrawingBackend>(
             }
         })
         .collect();
-    if !beyond.is_empty() {
-        entries.push((
-            Mark::Line(WHITE, 1.0),
-            format!("off the chart: {}", beyond.join(", ")),
-        ));
+    // One entry each, so that the legend wraps between them on a narrow screen.
+    for (i, b) in beyond.into_iter().enumerate() {
+        let text = if i == 0 {
+            format!("off the chart: {b}")
+        } else {
+            b
+        };
+        entries.push((Mark::Line(WHITE, 1.0), text));
     }
     let caption = fit_caption(
         area,
@@ -429,7 +432,8 @@ pub fn draw_exceedance<DB: DrawingBackend>(
 }
 
 /// How each threshold's estimate converges with the number of samples (log scale), with
-/// its interval as a band; thresholds no sample reached are left out (named in the legend).
+/// its interval as a band; for the thresholds no sample reached, the upper end of their
+/// interval (dashed).
 pub fn draw_convergence<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     p: &ProbabilityOut,
@@ -442,12 +446,6 @@ pub fn draw_convergence<DB: DrawingBackend>(
         .enumerate()
         .filter(|(_, e)| e.exceed > 0)
         .map(|(k, _)| k)
-        .collect();
-    let never: Vec<&str> = p
-        .exceedance
-        .iter()
-        .filter(|e| e.exceed == 0)
-        .map(|e| e.name.as_str())
         .collect();
     let mut entries: Vec<Entry> = shown
         .iter()
@@ -462,10 +460,10 @@ pub fn draw_convergence<DB: DrawingBackend>(
     // Thresholds no sample passed share one curve: the upper end of their interval, falling
     // as the samples grow (what can be claimed from zero exceedances).
     let never_k = p.exceedance.iter().position(|e| e.exceed == 0);
-    if !never.is_empty() {
+    if never_k.is_some() {
         entries.push((
             Mark::Dashed(GREY, 2.0),
-            format!("upper end where none exceeded: {}", never.join(", ")),
+            "upper end of the interval, none exceeded".to_string(),
         ));
     }
     let caption = fit_caption(
