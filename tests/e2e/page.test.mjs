@@ -886,7 +886,8 @@ test('analyses: GM in waves, roll spectrum, Mathieu chart and decay fit', { time
   assert.equal(await page.isVisible('#panel-spectrum'), true);
   assert.equal(await page.isHidden('#panel-gm'), true);
   await page.keyboard.press('End');
-  assert.equal(await page.getAttribute('#tab-decay', 'aria-selected'), 'true');
+  // The last tab: the roll statistics of a sea state (probability.js).
+  assert.equal(await page.getAttribute('#tab-rollstats', 'aria-selected'), 'true');
   await page.keyboard.press('Home');
   assert.equal(await page.getAttribute('#tab-gm', 'aria-selected'), 'true');
 
