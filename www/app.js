@@ -258,6 +258,12 @@ function setupHelp() {
     a.setAttribute('aria-label', `${g.term}: what it means`);
     label.append(a);
   }
+  // “What this means” links of the page's text name their term (data-term): they get the
+  // term's entry as their target here (the page's HTML links no fragment of its own).
+  for (const a of document.querySelectorAll('a[data-term]')) {
+    const g = lookup(a.dataset.term);
+    if (g) { a.href = `#${g.id}`; a.title = g.text; }
+  }
   // A link to a term (#g-…) opens the help first; the link itself never enters the URL
   // (which holds the case).
   document.addEventListener('click', (e) => {

@@ -109,5 +109,7 @@ test('every label of the sea fields and the statistics has a glossary entry', ()
   assert.deepEqual(labels.filter((l) => !G.lookup(l)), []);
   const html = fs.readFileSync(path.join(www, 'index.html'), 'utf8');
   for (const m of html.matchAll(/<label for="(?:prob|rs)-[^"]+">([^<]+)/g)) assert.ok(G.lookup(m[1].trim()), m[1]);
-  for (const m of html.matchAll(/href="#(g-[^"]+)"/g)) assert.ok(G.TERMS.some(([t]) => G.termId(t) === m[1]), m[1]);
+  const named = [...html.matchAll(/data-term="([^"]+)"/g)].map((m) => m[1]);
+  assert.ok(named.length >= 3);
+  for (const t of named) assert.equal(G.lookup(t)?.term, t, t);
 });
