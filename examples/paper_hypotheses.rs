@@ -175,7 +175,7 @@ fn peak(case: &Case, settled: &Settled, timing: Timing) -> Result<(f64, f64, usi
                 Timing::Actual => onset_time(case, settled, c)?,
                 Timing::Nominal => nominal_onset(case, c),
             };
-            let r = respond(case, t_on, settled.state_at(t_on)?, false, true)?;
+            let r = respond(case, t_on, settled.state_at(t_on)?, &[], false, true)?;
             Ok((
                 c,
                 r.dynamic_angle.map(|d| d.0.to_degrees()),

@@ -258,6 +258,15 @@ pub fn simulate_in(
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::budget::estimate("simulate", &inputs, Work::Simulate)?.check()?;
     let case = case_of(scenario, &inputs, shared)?;
+    if options.loads && case.memory.is_some() {
+        // The samples carry the physical states only, not the memory states the radiation
+        // force of a memory run needs.
+        return Err(Error::field(
+            "radiation",
+            "\"memory\"",
+            "the loads export is not available with radiation memory yet: use radiation constant for it",
+        ));
+    }
     let crest_position = scenario.heeling.crest_position;
     let run = simulation::run(&case)?;
     let r = &run.response;

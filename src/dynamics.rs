@@ -338,9 +338,12 @@ impl<'a> Model<'a> {
     }
 }
 
-impl System<N> for Model<'_> {
-    fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
-        let f = self.loads(t, y);
+impl Model<'_> {
+    /// dy/dt from the state `y` and the loads `f` acting on it: the kinematics, and the
+    /// accelerations from the mass matrices (the heave–pitch one with the added mass of
+    /// `hydro`). The radiation memory (`radiation`) adds its force to `f` first.
+    #[inline]
+    pub fn accelerate(&self, y: &[f64; N], f: &LoadBreakdown, dy: &mut [f64; N]) {
         let m = self.ship.mass;
         dy[X] = y[VX];
         dy[Z] = y[VZ];
@@ -356,5 +359,12 @@ impl System<N> for Model<'_> {
         dy[VZ] = acc[0];
         dy[Q] = acc[1];
         dy[P] = (f.pressure[2] + f.roll_damping + f.heeling) / self.ixx;
+    }
+}
+
+impl System<N> for Model<'_> {
+    fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        let f = self.loads(t, y);
+        self.accelerate(y, &f, dy);
     }
 }

@@ -78,6 +78,8 @@ pub struct Inputs {
     pub notes: Vec<String>,
     /// Where the radiation and diffraction coefficients come from.
     pub hydrodynamics: Hydrodynamics,
+    /// Constant radiation coefficients or the heave–pitch radiation memory.
+    pub radiation: crate::radiation::Radiation,
     /// Roll damping: linear α (1/s) and quadratic β (1/rad).
     pub roll_damping: (f64, f64),
     /// The regular wave, without the start-up ramp; `None` is still water (or the sea).

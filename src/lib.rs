@@ -41,6 +41,7 @@ pub mod integrate;
 pub mod outputs;
 pub mod plot;
 pub mod pressure;
+pub mod radiation;
 /// `heelwave reproduce` writes files: native only, kept out of the WebAssembly module.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod reproduce;

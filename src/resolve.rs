@@ -94,6 +94,7 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
     };
     Ok(Inputs {
         hydrodynamics: Hydrodynamics::parse(&scenario.hydrodynamics)?,
+        radiation: scenario.radiation,
         roll_damping: scenario.damping_of(&ship.hull),
         wave: scenario.wave.as_ref().map(|w| regular_wave(w, g)),
         sea: scenario

@@ -70,6 +70,9 @@ pub struct Scenario {
     pub heeling: HeelingSpec,
     /// `strip`, `none`, or a path to WAMIT-format results.
     pub hydrodynamics: String,
+    /// `constant` (the default) or `memory`: the heave–pitch radiation memory (issue 16).
+    #[serde(skip_serializing_if = "crate::radiation::Radiation::is_constant")]
+    pub radiation: crate::radiation::Radiation,
     /// Simulated time after the moment's onset (s).
     pub duration_s: f64,
     /// Heel at the start (deg): a roll-decay test when the lever is 0.
@@ -142,6 +145,7 @@ impl Default for Scenario {
             speed_m_s: 0.0,
             heeling: HeelingSpec::default(),
             hydrodynamics: "strip".into(),
+            radiation: crate::radiation::Radiation::Constant,
             duration_s: 150.0,
             initial_heel_deg: 0.0,
             solver: Solver::default(),

@@ -506,6 +506,14 @@ pub const HYDRODYNAMICS: FieldSpec = other(
     &["strip", "none"],
     "radiation and diffraction: strip (strip theory from the hull), none, or a path to WAMIT-format results (command line)",
 );
+/// `radiation` (issue 16).
+pub const RADIATION: FieldSpec = other(
+    "radiation",
+    Kind::Choice,
+    false,
+    &["constant", "memory"],
+    "radiation forces: constant (added mass and damping at the encounter frequency) or memory (heave and pitch in the Cummins form: A∞ and a fitted state-space memory, right at every frequency)",
+);
 /// `duration_s`.
 pub const DURATION: FieldSpec = number(
     "duration_s",
@@ -926,6 +934,7 @@ pub const FIELDS: &[FieldSpec] = &[
     CAUSE_HEAD_HEIGHT,
     CAUSE_OUTREACH,
     HYDRODYNAMICS,
+    RADIATION,
     DURATION,
     INITIAL_HEEL,
     RTOL,

@@ -32,7 +32,10 @@ use crate::hydro_source::Hydrodynamics;
 use crate::hydrodynamics::{Coefficients, Stiffness};
 use crate::hydrostatics::{self, Heeling, LeverSpec, Stability};
 use crate::inputs::{Inputs, MomentShape, Onset};
-use crate::integrate::{find_crossing, integrate, Control, DenseOutput, Options, Stats, Step};
+use crate::integrate::{
+    find_crossing, integrate, interpolate_coefficients, Control, DenseOutput, Options, Stats, Step,
+};
+use crate::radiation::{HeavePitchMemory, MemoryRows, Radiation};
 use crate::ship::Ship;
 use crate::waves::RegularWave;
 use crate::{Error, Result};
@@ -143,6 +146,8 @@ pub struct Case {
     pub moment_cause: String,
     /// Downflooding angle (rad) the officer gave (`criteria.downflooding_angle_deg`).
     pub downflooding: Option<f64>,
+    /// The heave–pitch radiation memory (`radiation: memory`); `None`: constant coefficients.
+    pub memory: Option<std::sync::Arc<HeavePitchMemory>>,
 }
 
 impl Case {
@@ -219,6 +224,23 @@ impl Case {
             }
             (_, w) => (w, None),
         };
+        let memory = match inputs.radiation {
+            Radiation::Constant => None,
+            Radiation::Memory => {
+                let source = crate::hydro_source::Source::new(&ship, &inputs.hydrodynamics)?
+                    .ok_or_else(|| {
+                        Error::field(
+                            "radiation",
+                            "\"memory\"",
+                            "needs radiation coefficients: hydrodynamics strip or a panel-code path, not none",
+                        )
+                    })?;
+                let heading = coefficient_wave.map_or(PI, |w| w.heading);
+                let m = HeavePitchMemory::new(&ship, &source, &hydro, speed, heading)?;
+                notes.push(m.summary());
+                Some(std::sync::Arc::new(m))
+            }
+        };
         if inputs.hydrodynamics == Hydrodynamics::None && omega_e > 0.0 {
             notes.push("hydrodynamics none: no radiation damping or added mass, no diffraction; heave and pitch start-up transients are kept small by the ramp but do not decay".into());
         }
@@ -281,6 +303,7 @@ impl Case {
             gust_start: cause.gust_start,
             moment_cause: cause.words,
             downflooding: inputs.officer.downflooding_angle_deg.map(f64::to_radians),
+            memory,
             ship,
         })
     }
@@ -341,6 +364,74 @@ impl Case {
         m.radiation_frame = self.radiation_frame;
         m.sea = self.sea.as_ref();
         m
+    }
+
+    /// Integrate the case's equations with `schedule` from `t0` (s), state `y0` and, with
+    /// radiation memory, memory states `x0` (empty: the fluid at rest) to `t_end` (s),
+    /// landing on `stops`; the observer gets each accepted step (its physical part) and the
+    /// memory states' dense-output rows (empty without memory). Returns the statistics and
+    /// the memory states at the end. Without memory this is [`integrate`] of
+    /// [`Case::model`], unchanged.
+    #[allow(clippy::too_many_arguments)]
+    pub fn integrate<F>(
+        &self,
+        schedule: HeelingSchedule,
+        t0: f64,
+        y0: [f64; N],
+        x0: &[f64],
+        t_end: f64,
+        stops: &[f64],
+        mut observer: F,
+    ) -> Result<(Stats, Vec<f64>)>
+    where
+        F: FnMut(&Step<'_, N>, MemoryRows<'_>) -> Control,
+    {
+        match &self.memory {
+            None => {
+                let mut model = self.model(schedule);
+                let out = integrate(&mut model, t0, y0, t_end, stops, &self.options, |s| {
+                    observer(s, &[])
+                })
+                .map_err(|e| self.integrator_error(e))?;
+                Ok((out.stats, Vec::new()))
+            }
+            Some(memory) => {
+                let model = self.memory_model(memory, schedule);
+                crate::radiation::integrate(
+                    model,
+                    memory,
+                    t0,
+                    y0,
+                    x0,
+                    t_end,
+                    stops,
+                    &self.options,
+                    observer,
+                )
+                .map_err(|e| self.integrator_error(e))
+            }
+        }
+    }
+
+    /// The equations of motion that run beside the radiation `memory`: [`Case::model`]
+    /// with the memory's coefficients (A∞, the speed parts of the damping).
+    pub fn memory_model<'c>(
+        &'c self,
+        memory: &'c HeavePitchMemory,
+        schedule: HeelingSchedule,
+    ) -> Model<'c> {
+        let mut model = Model::new(
+            &self.ship,
+            self.wave,
+            self.speed,
+            self.damping,
+            (&memory.hydro, self.restoring),
+            (self.stability.upright.z_g, self.stability.upright.trim),
+            schedule,
+        );
+        model.plain_integral = self.plain_integral;
+        model.sea = self.sea.as_ref();
+        model
     }
 
     /// Whether the case runs in waves (a regular wave or an irregular sea).
@@ -703,6 +794,11 @@ pub struct Settled {
     pub dense: DenseOutput<N>,
     /// Integrator statistics of the start-up.
     pub stats: Stats,
+    /// With radiation memory: the memory states' dense-output rows, `memory_states` per
+    /// step of `dense` (step-major), so an onset branches with the fluid's history.
+    pub memory_rows: Vec<[f64; 5]>,
+    /// Memory states per step (0 without memory).
+    pub memory_states: usize,
 }
 
 impl Settled {
@@ -715,6 +811,34 @@ impl Settled {
                 "t = {t:.3} s is outside the start-up run ({t0:.3} to {t1:.3} s)"
             ))
         })
+    }
+
+    /// The radiation memory states at time t (s) (empty without memory; an error outside
+    /// the start-up).
+    pub fn memory_at(&self, t: f64) -> Result<Vec<f64>> {
+        let n = self.memory_states;
+        if n == 0 {
+            return Ok(Vec::new());
+        }
+        self.state_at(t)?;
+        let segments = self.dense.segments();
+        let (t0, t1) = self.dense.span().unwrap_or((0.0, 0.0));
+        let i = segments
+            .partition_point(|s| s.t1 < t)
+            .min(segments.len() - 1);
+        let s = &segments[i];
+        let h = s.as_step().h();
+        debug_assert!((t0..=t1).contains(&t));
+        Ok(self.memory_rows[i * n..(i + 1) * n]
+            .iter()
+            .map(|r| {
+                if t == s.t1 {
+                    r[0] + r[1]
+                } else {
+                    interpolate_coefficients(r, s.t0, h, t)
+                }
+            })
+            .collect())
     }
 }
 
@@ -731,25 +855,35 @@ pub fn settle(case: &Case) -> Result<Settled> {
 /// [`settle`] to `t_end` (s): the start-up and, without a moment, as much of the record as
 /// the onsets branching from it need (`analysis::dynamic_probability`).
 pub fn settle_until(case: &Case, t_end: f64) -> Result<Settled> {
-    let mut model = case.model(HeelingSchedule::none());
     let mut dense = DenseOutput::new();
+    let mut memory_rows = Vec::new();
     let mut blown = None;
-    let out = integrate(&mut model, 0.0, case.y0, t_end, &[], &case.options, |s| {
-        dense.push(s);
-        blown = case.diverged(s.t1, s.y1);
-        if blown.is_some() {
-            Control::Stop
-        } else {
-            Control::Continue
-        }
-    })
-    .map_err(|e| case.integrator_error(e))?;
+    let (stats, _) = case.integrate(
+        HeelingSchedule::none(),
+        0.0,
+        case.y0,
+        &[],
+        t_end,
+        &[],
+        |s, rows| {
+            dense.push(s);
+            memory_rows.extend_from_slice(rows);
+            blown = case.diverged(s.t1, s.y1);
+            if blown.is_some() {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        },
+    )?;
     if let Some(e) = blown {
         return Err(e);
     }
     let settled = Settled {
         dense,
-        stats: out.stats,
+        stats,
+        memory_rows,
+        memory_states: case.memory.as_ref().map_or(0, |m| m.states()),
     };
     check_settled(case, &settled)?;
     Ok(settled)
@@ -792,7 +926,8 @@ pub fn run(case: &Case) -> Result<Run> {
     let settled = settle(case)?;
     let t_on = case_onset_time(case, &settled)?;
     let y_on = case.onset_state(settled.state_at(t_on)?)?;
-    let mut response = respond(case, t_on, y_on, true, false)?;
+    let x_on = settled.memory_at(t_on)?;
+    let mut response = respond(case, t_on, y_on, &x_on, true, false)?;
     let mut samples = startup_samples(&settled, t_on)?;
     samples.append(&mut response.samples);
     Ok(Run {
@@ -894,19 +1029,20 @@ fn is_swing_peak(s: &Step<'_, N>, tc: f64, phi: f64, phi_on: f64, sign: f64) -> 
     before * sign > 0.0 && (phi - phi_on) * sign > 1e-4
 }
 
-/// Run the response from the state `y_on` at the onset `t_on` for the case's duration.
-/// `first_swing_only` stops as soon as the dynamic angle is known; `record` keeps samples
-/// every [`OUTPUT_INTERVAL_S`].
+/// Run the response from the state `y_on` at the onset `t_on` for the case's duration, with
+/// the radiation memory states `x_on` there (empty without memory, or for the fluid at
+/// rest; [`Settled::memory_at`] gives the start-up's). `first_swing_only` stops as soon as
+/// the dynamic angle is known; `record` keeps samples every [`OUTPUT_INTERVAL_S`].
 pub fn respond(
     case: &Case,
     t_on: f64,
     y_on: [f64; N],
+    x_on: &[f64],
     record: bool,
     first_swing_only: bool,
 ) -> Result<Response> {
     let schedule = case.schedule(t_on);
     let sign = case.moment_sign();
-    let mut model = case.model(schedule);
     let t_end = t_on + case.duration;
     let stops: Vec<f64> = [schedule.t_off]
         .into_iter()
@@ -926,7 +1062,7 @@ pub fn respond(
     }
     let cap = case.capsize_angle;
     let mut blown = None;
-    let out = integrate(&mut model, t_on, y_on, t_end, &stops, &case.options, |s| {
+    let (stats, _) = case.integrate(schedule, t_on, y_on, x_on, t_end, &stops, |s, _| {
         blown = case.diverged(s.t1, s.y1);
         if blown.is_some() {
             return Control::Stop;
@@ -978,8 +1114,7 @@ pub fn respond(
         } else {
             Control::Continue
         }
-    })
-    .map_err(|e| case.integrator_error(e))?;
+    })?;
     if let Some(e) = blown {
         return Err(e);
     }
@@ -990,7 +1125,7 @@ pub fn respond(
         // the second half of what ran, to the capsize (trapezoid on the step ends).
         mean_of_second_half(&ends)
     };
-    r.stats = out.stats;
+    r.stats = stats;
     Ok(r)
 }
 
@@ -1037,21 +1172,20 @@ pub fn reference_dynamic_angle(case: &Case, c: f64) -> Result<(Option<f64>, f64)
     let t_on = onset_time(&case, &settled, c)?;
     let schedule = case.schedule(t_on);
     let sign = case.moment_sign();
-    let mut model = case.model(schedule);
     let stops: Vec<f64> = [t_on, schedule.t_off]
         .into_iter()
         .filter(|t| t.is_finite() && *t < t_on + case.duration)
         .collect();
     let mut phi_on = None;
     let mut peak = None;
-    integrate(
-        &mut model,
+    case.integrate(
+        schedule,
         0.0,
         case.y0,
+        &[],
         t_on + case.duration,
         &stops,
-        &case.options,
-        |s| {
+        |s, _| {
             if s.t1 <= t_on {
                 if s.t1 == t_on {
                     phi_on = Some(s.y1[PHI]);

@@ -59,7 +59,15 @@ fn decay(alpha: f64, beta: f64) -> (Vec<(f64, f64)>, f64, f64) {
     let case = api::case(&s, None).unwrap();
     let settled = settle(&case).unwrap();
     let t_on = onset_time(&case, &settled, 0.5).unwrap();
-    let r = respond(&case, t_on, settled.state_at(t_on).unwrap(), false, false).unwrap();
+    let r = respond(
+        &case,
+        t_on,
+        settled.state_at(t_on).unwrap(),
+        &[],
+        false,
+        false,
+    )
+    .unwrap();
     let peaks: Vec<(f64, f64)> = r.extrema.iter().copied().filter(|e| e.1 > 0.0).collect();
     (peaks, case.roll_period, case.stability.gm)
 }

@@ -523,6 +523,7 @@ fn every_field_given() -> Scenario {
             }),
         },
         hydrodynamics: "strip".into(),
+        radiation: heelwave::radiation::Radiation::Memory,
         duration_s: 150.0,
         initial_heel_deg: 0.0,
         solver: Solver {

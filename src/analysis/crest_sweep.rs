@@ -61,6 +61,7 @@ pub fn branches(
                 case,
                 t_on,
                 case.onset_state(settled.state_at(t_on)?)?,
+                &settled.memory_at(t_on)?,
                 false,
                 !full,
             )?,

@@ -231,7 +231,8 @@ pub fn probability(
             let t_on = c.t_settle + slot * (i as f64 + rng.random::<f64>());
             let t_on = t_on.min(c.t_settle + record_s);
             let y_on = settled.state_at(t_on)?;
-            let r = simulation::respond(&c, t_on, y_on, false, true)?;
+            let x_on = settled.memory_at(t_on)?;
+            let r = simulation::respond(&c, t_on, y_on, &x_on, false, true)?;
             stats += r.stats;
             let (angle, capsized, no_peak) = match (r.capsize, r.dynamic_angle) {
                 (Some(_), _) => (c.capsize_angle, true, false),

@@ -36,7 +36,8 @@ mod tableau;
 
 pub use dense::DenseOutput;
 pub use solver::{
-    find_crossing, integrate, Control, DenseSegment, Outcome, Step, CROSSING_SAMPLES, CROSSING_TOL,
+    find_crossing, integrate, interpolate_coefficients, Control, DenseSegment, Outcome, Step,
+    CROSSING_SAMPLES, CROSSING_TOL,
 };
 
 use std::ops::{Add, AddAssign};

@@ -100,6 +100,34 @@ impl<const N: usize> Step<'_, N> {
         (th, 1.0 - th)
     }
 
+    /// The dense-output coefficients `r0..r4` of component `i` (to keep a few components'
+    /// continuous extension, [`interpolate_coefficients`]).
+    ///
+    /// # Panics
+    /// If `i >= N`.
+    pub fn coefficients(&self, i: usize) -> [f64; 5] {
+        let r = self.cont;
+        [r[0][i], r[1][i], r[2][i], r[3][i], r[4][i]]
+    }
+
+    /// The first `M` components of this step as an owned segment (`M <= N`): the physical
+    /// states of a system with appended auxiliary states (the radiation memory).
+    ///
+    /// # Panics
+    /// If `M > N`.
+    pub fn leading<const M: usize>(&self) -> DenseSegment<M> {
+        assert!(M <= N, "leading::<{M}> of a state of {N}");
+        let first = |v: &[f64; N]| -> [f64; M] { std::array::from_fn(|i| v[i]) };
+        DenseSegment {
+            t0: self.t0,
+            t1: self.t1,
+            h: self.h,
+            y0: first(self.y0),
+            y1: first(self.y1),
+            cont: std::array::from_fn(|j| first(&self.cont[j])),
+        }
+    }
+
     /// An owned copy of this step's dense output, to keep after the integration moves on
     /// (a sweep branches every crest position from the stored segments of one shared run).
     pub fn to_segment(&self) -> DenseSegment<N> {
@@ -112,6 +140,15 @@ impl<const N: usize> Step<'_, N> {
             cont: *self.cont,
         }
     }
+}
+
+/// The value at time `t` (s) of one component with dense-output coefficients `r`
+/// ([`Step::coefficients`]) of a step from `t0` of size `h` (s): what
+/// [`Step::interpolate_component`] computes.
+pub fn interpolate_coefficients(r: &[f64; 5], t0: f64, h: f64, t: f64) -> f64 {
+    let th = (t - t0) / h;
+    let th1 = 1.0 - th;
+    r[0] + th * (r[1] + th1 * (r[2] + th * (r[3] + th1 * r[4])))
 }
 
 /// An owned accepted step: the same dense output as [`Step`], without the borrows.
