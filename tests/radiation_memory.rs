@@ -234,3 +234,48 @@ fn free_decay_with_memory_creates_no_energy() {
     assert!(grew.is_empty(), "energy grew at {grew:?}");
     assert!(lost > 0.9 && last_heave < 0.01 * first_heave);
 }
+
+/// With `radiation` constant (the default, or given), a run is today's, bit for bit: the
+/// simulation's path through `Case::integrate` against the integrator called directly on
+/// the equations of motion as before the memory existed, in a regular wave with a moment,
+/// and the default scenario's `simulate` with and without `"radiation": "constant"` written.
+#[test]
+fn constant_radiation_is_bit_identical() {
+    use heelwave::integrate::integrate;
+    let s = Scenario::from_json(
+        r#"{"wave":{"omega_rad_s":0.6,"steepness":0.03,"heading_deg":180},"heeling":{"lever_m":0.3},"duration_s":40}"#,
+    )
+    .unwrap();
+    let case = Case::new(&resolve(&s, None).unwrap()).unwrap();
+    assert!(case.memory.is_none());
+    let schedule = HeelingSchedule::constant(case.moment(), 30.0, f64::INFINITY);
+    let stops = [30.0];
+    let mut a: Vec<[u64; N]> = vec![];
+    let (stats_a, x) = case
+        .integrate(schedule, 0.0, case.y0, &[], 90.0, &stops, |s, rows| {
+            assert!(rows.is_empty());
+            a.push(s.y1.map(f64::to_bits));
+            Control::Continue
+        })
+        .unwrap();
+    assert!(x.is_empty());
+    let mut b: Vec<[u64; N]> = vec![];
+    let mut model = case.model(schedule);
+    let out = integrate(&mut model, 0.0, case.y0, 90.0, &stops, &case.options, |s| {
+        b.push(s.y1.map(f64::to_bits));
+        Control::Continue
+    })
+    .unwrap();
+    assert_eq!(stats_a, out.stats);
+    assert_eq!(a, b);
+    let plain = heelwave::api::simulate(&s, None).unwrap();
+    let mut given = s.clone();
+    given.radiation = Radiation::Constant;
+    let explicit = heelwave::api::simulate(&given, None).unwrap();
+    assert_eq!(
+        serde_json::to_string(&plain).unwrap(),
+        serde_json::to_string(&explicit).unwrap()
+    );
+    // The scenario written back leaves the default out (documents stay as they were).
+    assert!(!serde_json::to_string(&s).unwrap().contains("radiation"));
+}
