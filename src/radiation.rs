@@ -58,13 +58,6 @@ pub enum Radiation {
     Memory,
 }
 
-impl Radiation {
-    /// Whether this is the default (`constant`): the scenario leaves it out when written.
-    pub fn is_constant(&self) -> bool {
-        *self == Radiation::Constant
-    }
-}
-
 /// Frequencies in the memory fit's table.
 pub const TABLE_FREQUENCIES: usize = 45;
 /// The table's band in ω √(L/g) (L the length between perpendiculars).

@@ -71,7 +71,6 @@ pub struct Scenario {
     /// `strip`, `none`, or a path to WAMIT-format results.
     pub hydrodynamics: String,
     /// `constant` (the default) or `memory`: the heave–pitch radiation memory (issue 16).
-    #[serde(skip_serializing_if = "crate::radiation::Radiation::is_constant")]
     pub radiation: crate::radiation::Radiation,
     /// Simulated time after the moment's onset (s).
     pub duration_s: f64,

@@ -276,6 +276,5 @@ fn constant_radiation_is_bit_identical() {
         serde_json::to_string(&plain).unwrap(),
         serde_json::to_string(&explicit).unwrap()
     );
-    // The scenario written back leaves the default out (documents stay as they were).
-    assert!(!serde_json::to_string(&s).unwrap().contains("radiation"));
+    assert_eq!(s.radiation, Radiation::Constant);
 }
