@@ -5,7 +5,8 @@
 //! relative to the steady advance, harmonic linear diffraction forces, a proportional surge
 //! controller that holds the speed (with a slow position term that keeps the mean advance at
 //! V t), and the heeling moment. Forward-speed radiation terms may add restoring terms C
-//! (`hydro_source::time_domain`).
+//! (`hydro_source::time_domain`). With radiation memory (`radiation`) the heave–pitch
+//! added mass is A∞ and the memory force is added to the loads before [`Model::accelerate`].
 //!
 //! State (SI, Earth frame of `docs/conventions.md`): `[X_G, Z_G, φ, θ, Ẋ_G, Ż_G, φ̇, θ̇]`.
 //! The translational equations are written in the Earth frame, m Ẍ = ΣF_X and

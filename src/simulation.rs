@@ -22,8 +22,9 @@
 //! `criteria::weather_on`.
 //! Depends on: `inputs` (what a case is built from), `setup` (its statics and coefficients,
 //! fresh or shared), `heeling_causes`, `criteria` (the curve, the weather criterion),
-//! `hydro_source` (the choice), `dynamics`, `integrate`, `hydrostatics`, `hydrodynamics` (the
-//! coefficient types), `waves`, `ship`, `error`.
+//! `hydro_source` (the choice), `dynamics`, `radiation` (the memory: its states ride along
+//! in [`Case::integrate`], the start-up keeps them for the onsets), `integrate`,
+//! `hydrostatics`, `hydrodynamics` (the coefficient types), `waves`, `ship`, `error`.
 
 use crate::criteria::curve::RightingCurve;
 use crate::dynamics::{HeelingSchedule, Model, RadiationFrame, N, P, PHI, THETA, VX, X, Z};
@@ -203,13 +204,17 @@ impl Case {
                     crate::sea::excitation::SeaExcitation::new(ramped, at_dyn)?;
                 let c = &s.sea.components;
                 notes.push(format!(
-                    "irregular sea: {} components over {:.3}–{:.3} rad/s, Hs {:.3} m ({} energy captured in the band), seed {}; constant radiation coefficients at the encounter frequency of {:.4} rad/s; diffraction of each component at its own frequency{}",
+                    "irregular sea: {} components over {:.3}–{:.3} rad/s, Hs {:.3} m ({} energy captured in the band), seed {}; {} at the encounter frequency of {:.4} rad/s; diffraction of each component at its own frequency{}",
                     c.components.len(),
                     c.band.0,
                     c.band.1,
                     c.hs(),
                     format_args!("{:.1} %", 100.0 * c.captured_fraction),
                     c.seed.map_or("none (explicit components)".to_string(), |s| s.to_string()),
+                    match inputs.radiation {
+                        Radiation::Constant => "constant radiation coefficients",
+                        Radiation::Memory => "radiation memory for heave and pitch (below); surge radiation coefficients",
+                    },
                     s.representative_omega,
                     if evaluated > 0 && evaluated < c.components.len() {
                         format!(" (interpolated between {evaluated} frequencies)")

@@ -278,3 +278,51 @@ fn constant_radiation_is_bit_identical() {
     );
     assert_eq!(s.radiation, Radiation::Constant);
 }
+
+/// An onset branches from the start-up with the fluid's history: with memory, the dynamic
+/// angle of `run` (the response starts at the onset from the start-up's dense output, the
+/// memory states included) equals that of one integration from t = 0 straight through the
+/// onset (`reference_dynamic_angle`, with the plain pressure integral), while a branch that
+/// forgot the memory (the fluid at rest at the onset) does not.
+#[test]
+fn onsets_branch_with_the_memory_states() {
+    use heelwave::simulation::{case_onset_time, reference_dynamic_angle, respond, settle};
+    let s = Scenario::from_json(
+        r#"{"wave":{"omega_rad_s":0.6,"steepness":0.025,"heading_deg":180},"heeling":{"lever_m":0.3,"crest_position":0.5},"radiation":"memory","duration_s":30}"#,
+    )
+    .unwrap();
+    let case = Case::new(&resolve(&s, None).unwrap()).unwrap();
+    assert!(case.notes.iter().any(|n| n.contains("radiation memory")));
+    let branched = run(&case).unwrap().response.dynamic_angle.unwrap().0;
+    let (straight, _) = reference_dynamic_angle(&case, 0.5).unwrap();
+    let straight = straight.unwrap();
+    let settled = settle(&case).unwrap();
+    let t_on = case_onset_time(&case, &settled).unwrap();
+    let x_on = settled.memory_at(t_on).unwrap();
+    assert_eq!(x_on.len(), case.memory.as_ref().unwrap().states());
+    let forgot = respond(
+        &case,
+        t_on,
+        settled.state_at(t_on).unwrap(),
+        &[],
+        false,
+        true,
+    )
+    .unwrap()
+    .dynamic_angle
+    .unwrap()
+    .0;
+    let (b, st, f) = (
+        branched.to_degrees(),
+        straight.to_degrees(),
+        forgot.to_degrees(),
+    );
+    eprintln!(
+        "dynamic angle: branched {b:.5}°, straight through {st:.5}°, memory forgotten {f:.5}°"
+    );
+    assert!((b - st).abs() < 0.01, "{b} vs {st}");
+    assert!(
+        (f - st).abs() > 0.05,
+        "forgetting the memory changed nothing: {f} vs {st}"
+    );
+}
