@@ -5,7 +5,8 @@
 //! relative to the steady advance, harmonic linear diffraction forces, a proportional surge
 //! controller that holds the speed (with a slow position term that keeps the mean advance at
 //! V t), and the heeling moment. Forward-speed radiation terms may add restoring terms C
-//! (`hydro_source::time_domain`).
+//! (`hydro_source::time_domain`). With radiation memory (`radiation`) the heave–pitch
+//! added mass is A∞ and the memory force is added to the loads before [`Model::accelerate`].
 //!
 //! State (SI, Earth frame of `docs/conventions.md`): `[X_G, Z_G, φ, θ, Ẋ_G, Ż_G, φ̇, θ̇]`.
 //! The translational equations are written in the Earth frame, m Ẍ = ΣF_X and
@@ -338,9 +339,12 @@ impl<'a> Model<'a> {
     }
 }
 
-impl System<N> for Model<'_> {
-    fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
-        let f = self.loads(t, y);
+impl Model<'_> {
+    /// dy/dt from the state `y` and the loads `f` acting on it: the kinematics, and the
+    /// accelerations from the mass matrices (the heave–pitch one with the added mass of
+    /// `hydro`). The radiation memory (`radiation`) adds its force to `f` first.
+    #[inline]
+    pub fn accelerate(&self, y: &[f64; N], f: &LoadBreakdown, dy: &mut [f64; N]) {
         let m = self.ship.mass;
         dy[X] = y[VX];
         dy[Z] = y[VZ];
@@ -356,5 +360,12 @@ impl System<N> for Model<'_> {
         dy[VZ] = acc[0];
         dy[Q] = acc[1];
         dy[P] = (f.pressure[2] + f.roll_damping + f.heeling) / self.ixx;
+    }
+}
+
+impl System<N> for Model<'_> {
+    fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        let f = self.loads(t, y);
+        self.accelerate(y, &f, dy);
     }
 }
