@@ -10,6 +10,10 @@
 //
 // The moments are read off the page itself (so an older page can be timed too): the version
 // in the footer (the module is ready), the hydrostatics table filled, the first result box.
+// Where the page leaves User Timing marks and measures (`hw:…`: the module compiled and
+// instantiated on the page's thread, each worker's core instantiated and its first jobs,
+// the first run's charts drawn), their medians follow, each as start–end in ms from the
+// navigation's start: where the time of the first answer goes.
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -50,7 +54,20 @@ async function visit(server, throttle) {
   await page.goto(server.url);
   await page.waitForFunction(() => 'first' in window.__t, null, { timeout: 120000 });
   await page.waitForFunction(() => performance.getEntriesByType('navigation')[0]?.loadEventEnd > 0);
+  // The charts of the first run are drawn just after its numbers (a page that marks them).
+  if (await page.evaluate(() => performance.getEntriesByName('hw:first-result').length > 0)) {
+    await page.waitForFunction(() => performance.getEntriesByName('hw:sim-charts-drawn').length > 0, null, { timeout: 10000 }).catch(() => {});
+  }
   const t = await page.evaluate(() => ({ load: performance.getEntriesByType('navigation')[0].loadEventEnd, ...window.__t }));
+  t.marks = await page.evaluate(() => {
+    const out = {};
+    for (const e of performance.getEntries()) {
+      if ((e.entryType === 'mark' || e.entryType === 'measure') && e.name.startsWith('hw:') && !(e.name in out)) {
+        out[e.name] = [e.startTime, e.startTime + e.duration];
+      }
+    }
+    return out;
+  });
   await context.close();
   return t;
 }
@@ -65,6 +82,17 @@ for (const throttle of [1, 4]) {
   dirs.forEach((d, k) => {
     const m = Object.fromEntries(keys.map((key) => [key, median(runs[k].map((r) => r[key]))]));
     console.log(`${path.relative(root, d) || d} | ${throttle}× | ${keys.map((key) => m[key].toFixed(0)).join(' | ')}`);
+  });
+  dirs.forEach((d, k) => {
+    const names = [...new Set(runs[k].flatMap((r) => Object.keys(r.marks)))];
+    if (!names.length) return;
+    const at = (name, i) => median(runs[k].filter((r) => r.marks[name]).map((r) => r.marks[name][i]));
+    names.sort((a, b) => at(a, 1) - at(b, 1));
+    console.log(`  ${path.relative(root, d) || d} at ${throttle}×, the page's marks (start–end, medians):`);
+    for (const name of names) {
+      const [a, b] = [at(name, 0), at(name, 1)];
+      console.log(`    ${name.slice(3).padEnd(26)} ${a === b ? `${b.toFixed(0)}` : `${a.toFixed(0)}–${b.toFixed(0)} (${(b - a).toFixed(0)})`}`);
+    }
   });
 }
 await browser.close();

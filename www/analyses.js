@@ -48,7 +48,7 @@ export function setupAnalyses(ctx) {
   const cap = ctx.limits.decay_csv;
   let engine = null;
   let fit = null;
-  const eng = () => (engine && !engine.dead ? engine : (engine = new Engine(ctx.module)));
+  const eng = () => (engine && !engine.dead ? engine : (engine = new Engine(ctx.module, 'analyses')));
 
   // ------------------------------------------------------------ tabs (WAI-ARIA tabs pattern)
   function select(i, focus = false) {

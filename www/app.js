@@ -272,7 +272,12 @@ function setupHelp() {
 async function main() {
   // Framed by another site: the page hides itself (frame-guard.js) and computes nothing.
   if (document.documentElement.dataset.framed) return;
-  session.module = await compileCore();
+  // The workers of the statics and the first run start now and load their scripts while the
+  // module compiles; each gets the compiled module when it is there (engine.js).
+  const compiled = compileCore();
+  warmUp(compiled);
+  session.module = await compiled;
+  performance.mark('hw:module-compiled');
   await init({ module_or_path: session.module });
   performance.mark('hw:module-ready');
   session.hw = hw;
@@ -285,8 +290,6 @@ async function main() {
   session.pageDefault = { ...structuredClone(session.schema.defaults), wave: structuredClone(session.schema.waveDefaults) };
   buildOfficerFields();
   wire();
-  setupHelp();
-  setupGuided();
   $('version').textContent = hw.version();
   const hull = $('hull');
   for (const name of hw.builtinHulls()) {
@@ -295,29 +298,29 @@ async function main() {
     o.textContent = HULL_LABELS[name] || name;
     hull.append(o);
   }
-  // Both workers start instantiating the core at once: the statics and the first run go side
-  // by side.
-  warmUp();
-  setupAnalyses({
-    module: session.module, fmt, numberBox, applyDamping, limits: session.limits,
-    currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
-  });
   const r = restore();
   const notes = [...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })];
   if (notes.length) showNotice(notes);
   // The link's sweep runs when it has some, else the ones kept in this browser.
   session.runs = r.runs ?? state.loadRuns();
   if (r.runs) state.saveRuns(session.runs);
-  drawRuns();
-  drawSimCharts();
-  charts.draw('chart-gz', null, EMPTY.gz);
   setStatus('Computing the hydrostatics…', 'busy');
+  // The form's case goes to the workers first, the rest of the page is set up while they
+  // compute: the statics and the first run side by side, so the charts say something as soon
+  // as they can; a moment in kN·m needs the statics' displacement first. A long case (a
+  // crafted link) waits for the visitor's yes (runs.js autoRun).
   onChange(null, { now: true });
-  // The first run of the case shown, beside the statics (not after them), so the charts say
-  // something as soon as they can; a moment in kN·m needs the statics' displacement first.
-  // A long case (a crafted link) waits for the visitor's yes (runs.js autoRun).
   if (currentCase().provisional) session.autoRun = true;
   else autoRun();
+  setupHelp();
+  setupGuided();
+  setupAnalyses({
+    module: session.module, fmt, numberBox, applyDamping, limits: session.limits,
+    currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
+  });
+  drawRuns();
+  if (!session.sim) drawSimCharts();
+  if (!session.statics) charts.draw('chart-gz', null, EMPTY.gz);
 }
 
 main().catch((e) => {

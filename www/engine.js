@@ -1,6 +1,11 @@
 // The page's workers. The WebAssembly module is compiled once here and the compiled
 // WebAssembly.Module is posted to every worker (www/worker.js), which instantiates it: no
-// worker fetches or compiles anything. No SharedArrayBuffer, no special headers.
+// worker fetches or compiles anything. No SharedArrayBuffer, no special headers. A worker
+// can be made before the module is compiled (given the compile's promise): it loads its
+// script meanwhile and gets the module when it is there.
+// The first jobs of each worker leave User Timing measures on the page's timeline
+// (`hw:NAME init`, `hw:NAME KIND`, from the spans the worker reports), read by
+// scripts/bench-page.mjs.
 // A hull file crosses into each worker once, as bytes (`setHullFile`): the scenarios sent
 // with every job name it, and the worker's core reads it from its own memory.
 
@@ -14,8 +19,13 @@ export function setHullFile(file) {
   for (const e of live) e.sendHullFile();
 }
 
-/** Compile the core once: streaming when the server sends application/wasm, else from bytes. */
+/**
+ * Compile the core once: streaming when the server sends application/wasm, else from bytes.
+ * The compile boot.js started while the page parsed is taken when it succeeded.
+ */
 export async function compileCore() {
+  const early = await globalThis.heelwaveBoot?.compiled;
+  if (early) return early;
   const url = new URL('./pkg/heelwave_bg.wasm', import.meta.url);
   if (WebAssembly.compileStreaming) {
     try {
@@ -29,14 +39,29 @@ export async function compileCore() {
   return WebAssembly.compile(await r.arrayBuffer());
 }
 
+/** Jobs per worker whose spans become performance measures (the start-up's, not a session's). */
+const MEASURED_JOBS = 6;
+
+/** A span [start, end] of a worker (epoch ms of the shared clock) as a measure on this page. */
+function measure(name, span) {
+  if (!span || !performance.measure) return;
+  const [start, end] = span.map((t) => t - performance.timeOrigin);
+  try { performance.measure(name, { start, end }); } catch (e) { /* an old browser: no timing marks */ }
+}
+
 export class Cancelled extends Error {
   constructor() { super('cancelled'); this.name = 'Cancelled'; }
 }
 
-/** One worker running the core; call(kind, payload, onProgress) → Promise of the result. */
+/**
+ * One worker running the core; call(kind, payload, onProgress) → Promise of the result.
+ * `module`: the compiled core, or a promise of it; `name` names its timing measures.
+ */
 export class Engine {
-  constructor(module) {
+  constructor(module, name = 'worker') {
     this.module = module;
+    this.name = name;
+    this.measured = 0;
     this.jobs = new Map();
     this.next = 1;
     this.dead = false;
@@ -46,14 +71,25 @@ export class Engine {
   }
 
   #start() {
-    this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module', name: 'heelwave core' });
+    // One of the workers boot.js started while the page parsed, or a new one.
+    const early = this.restarts === 0 ? globalThis.heelwaveBoot?.workers.shift() : null;
+    this.made = early ? early.made : performance.timeOrigin + performance.now();
+    this.worker = early ? early.worker : new Worker(new URL('./worker.js', import.meta.url), { type: 'module', name: 'heelwave core' });
     this.worker.onmessage = (ev) => this.#receive(ev.data);
     this.worker.onerror = (ev) => {
       ev.preventDefault();
       this.#failAll(new Error(`the worker failed: ${ev.message || 'could not start'}`));
     };
+    if (early) {
+      for (const m of early.messages) this.#receive(m);
+      if (early.error) this.#failAll(new Error(`the worker failed: ${early.error}`));
+    }
     this.worker.onmessageerror = () => this.#failAll(new Error('the worker sent an unreadable message'));
-    this.worker.postMessage({ type: 'init', module: this.module });
+    const worker = this.worker;
+    Promise.resolve(this.module).then(
+      (module) => { if (this.worker === worker && !this.dead) worker.postMessage({ type: 'init', module }); },
+      (e) => { if (this.worker === worker) this.#failAll(new Error(`the core could not be compiled: ${e?.message ?? e}`)); },
+    );
     this.sentHull = null;
     live.add(this);
     this.sendHullFile();
@@ -72,7 +108,7 @@ export class Engine {
     if (this.dead) return Promise.reject(new Cancelled());
     const id = this.next++;
     return new Promise((resolve, reject) => {
-      this.jobs.set(id, { resolve, reject, onProgress });
+      this.jobs.set(id, { resolve, reject, onProgress, kind });
       this.worker.postMessage({ type: 'job', id, kind, ...payload });
     });
   }
@@ -87,10 +123,13 @@ export class Engine {
 
   #receive(m) {
     if (m.type === 'init-error') { this.#failAll(new Error(`the core could not start in a worker: ${m.message}`)); return; }
+    if (m.type === 'loaded') { measure(`hw:${this.name} script`, [this.made, m.t]); return; }
+    if (m.type === 'ready') { measure(`hw:${this.name} init`, m.span); return; }
     const job = this.jobs.get(m.id);
     if (!job) return;
     if (m.type === 'progress') { job.onProgress?.(m.done, m.total); return; }
     this.jobs.delete(m.id);
+    if (this.measured < MEASURED_JOBS && m.span) { this.measured++; measure(`hw:${this.name} ${job.kind}`, m.span); }
     if (m.type === 'result') job.resolve(m.result);
     else {
       job.reject(new Error(m.message));
@@ -148,7 +187,7 @@ export class Pool {
   constructor(module) { this.module = module; this.engines = []; }
 
   size(wanted) {
-    while (this.engines.length < wanted) this.engines.push(new Engine(this.module));
+    while (this.engines.length < wanted) this.engines.push(new Engine(this.module, `pool ${this.engines.length + 1}`));
     return this.engines.slice(0, wanted);
   }
 

@@ -24,16 +24,46 @@ let pool = null;
 let staticsSeq = 0;
 let staticsTimer = 0;
 
+/**
+ * Settled when the page's first run is over (shown, failed, refused or waiting for the
+ * visitor's yes): the criteria card and the service worker's install wait for it, so that
+ * on a small machine the first result does not share the cores with them.
+ */
+let firstRunOver;
+const firstRun = new Promise((resolve) => { firstRunOver = resolve; });
+// Said to the rest of the page too: the service worker's install (sw-client.js) waits for it.
+firstRun.then(() => {
+  document.documentElement.dataset.firstRun = 'over';
+  window.dispatchEvent(new Event('heelwave-first-run'));
+});
+
 /** The worker of the statics and the probe (made at start-up, kept). */
 export function staticsEngine() {
-  statEngine ??= new Engine(session.module);
+  statEngine ??= new Engine(session.module, 'statics');
   return statEngine;
 }
 
-/** Start the workers of the first run now, so that they instantiate the core meanwhile. */
-export function warmUp() {
-  staticsEngine();
-  runEngine ??= new Engine(session.module);
+function simEngine() {
+  runEngine ??= new Engine(session.module, 'run');
+  return runEngine;
+}
+
+/**
+ * Start the workers of the statics and the first run now, so that they load and instantiate
+ * the core meanwhile; `module` may be the compile's promise (app.js starts them before the
+ * module is compiled).
+ */
+export function warmUp(module = session.module) {
+  statEngine ??= new Engine(module, 'statics');
+  runEngine ??= new Engine(module, 'run');
+}
+
+/** Run `f` after the page has painted what it shows now (or 100 ms, if no frame comes). */
+function afterPaint(f) {
+  let done = false;
+  const once = () => { if (!done) { done = true; f(); } };
+  requestAnimationFrame(() => setTimeout(once, 0));
+  setTimeout(once, 100);
 }
 
 /** Inputs whose core messages a change of `id` may make out of date. */
@@ -73,8 +103,10 @@ export function onChange(changed = null, { now = false } = {}) {
   // Counted now, not when the timer fires: a run started in the 180 ms before the statics
   // begin is newer than this change, and its status must not be replaced by "Ready".
   const runsAtChange = session.runsStarted;
-  if (!f.errors.some(([id]) => !id.startsWith('sweep-'))) staticsTimer = setTimeout(() => runStatics(f, runsAtChange), now ? 0 : 180);
-  else if (session.criteria) showCriteria(session.criteria, { stale: true });
+  if (f.errors.some(([id]) => !id.startsWith('sweep-'))) { if (session.criteria) showCriteria(session.criteria, { stale: true }); }
+  // At the page's start the job goes to the worker at once, ahead of the rest of the set-up.
+  else if (now) runStatics(f, runsAtChange);
+  else staticsTimer = setTimeout(() => runStatics(f, runsAtChange), 180);
 }
 
 /** Hydrostatics, GZ and lever for the form; says "Ready" only if no run started after `runsBefore`. */
@@ -108,6 +140,8 @@ async function runStatics(f, runsBefore = session.runsStarted) {
     if (session.autoRun) { session.autoRun = false; autoRun(); }
   } catch (e) {
     if (e instanceof Cancelled || seq !== staticsSeq) return;
+    // The first run waited for these statics (a moment in kN·m): it will not come now.
+    if (session.autoRun) firstRunOver();
     session.autoRun = false;
     const msg = message(e);
     const id = showCoreError(msg, 'field');
@@ -123,6 +157,9 @@ async function runCriteria(f, seq) {
   const before = session.criteria;
   showCriteria(null);
   if (before) showCriteria(before, { stale: true });
+  // After the page's first result (at once once that is over).
+  await firstRun;
+  if (seq !== staticsSeq) return;
   try {
     const c = await staticsEngine().call('criteria', { scenario: f.scenario });
     if (seq !== staticsSeq) return;
@@ -245,20 +282,14 @@ export function askText(est) {
  * the hull file) and a long case waits for the visitor's yes.
  */
 export async function autoRun() {
-  if (session.busy) return;
+  if (session.busy) { firstRunOver(); return; }
   const f = currentCase();
-  if (simErrors(f).length) { runSimulate({ reveal: false }); return; }
-  let est = null;
-  try {
-    // In the run worker, ahead of the run itself: the statics worker stays free for the statics.
-    runEngine ??= new Engine(session.module);
-    est = await runEngine.call('estimate', { command: 'simulate', scenario: f.scenario });
-  } catch (e) {
-    // A case the core refuses: the run says why, by the field.
-    if (e instanceof Cancelled) return;
-  }
+  // In the run worker, the estimate and (unless the case is long) the run as one job: the
+  // statics worker stays free for the statics.
+  const est = await runSimulate({ reveal: false, auto: true });
+  if (est === undefined) return;
   const text = askText(est);
-  if (!text) { runSimulate({ reveal: false }); return; }
+  if (!text) return;
   const box = $('ask-run');
   $('ask-run-text').textContent = text;
   const gb = (v) => Math.round(v).toLocaleString('en-GB');
@@ -277,21 +308,38 @@ export async function autoRun() {
   $('ask-run-yes').focus({ preventScroll: true });
 }
 
-/** Run the form's case; `reveal: false` (the page's own first run) leaves the scroll alone. */
+/**
+ * Run the form's case; `reveal: false` (the page's own first run) leaves the scroll alone.
+ * With `auto` (a case the page opened with, autoRun) the core first estimates its cost in
+ * the worker and a long case is not run: the estimate is returned instead, for the page to
+ * ask (undefined otherwise).
+ */
 export async function runSimulate(opts = {}) {
-  if (session.busy) return;
+  try {
+    return await simulateCase(opts);
+  } finally {
+    firstRunOver();
+  }
+}
+
+async function simulateCase(opts) {
+  if (session.busy) return undefined;
   $('ask-run').hidden = true;
   session.asking = false;
   const reveal = opts.reveal !== false;
   const f = currentCase();
   const errors = simErrors(f);
   showMsgs(f.errors);
-  if (errors.length) { setStatus('Not run: check the highlighted fields.', 'error'); focusFirst(errors); return; }
+  if (errors.length) { setStatus('Not run: check the highlighted fields.', 'error'); focusFirst(errors); return undefined; }
   setBusy('simulate', 'Simulating the roll response…');
   const t0 = performance.now();
   try {
-    runEngine ??= new Engine(session.module);
-    const r = await runEngine.call('simulate', { scenario: f.scenario });
+    let r;
+    if (opts.auto) {
+      const a = await simEngine().call('autoSimulate', { scenario: f.scenario, askAboveS: ASK_ABOVE_S, wasmSlower: WASM_SLOWER });
+      if (!a.simulation) return a.estimate;
+      r = a.simulation;
+    } else r = await simEngine().call('simulate', { scenario: f.scenario });
     session.sim = r;
     session.simCase = f;
     // The floating of the case run (the statics are of the form when it started).
@@ -301,9 +349,15 @@ export async function runSimulate(opts = {}) {
     showSim(r);
     markStale(readForm());
     if (reveal) revealResults();
-    drawSimCharts();
     if (!performance.getEntriesByName('hw:first-result').length) performance.mark('hw:first-result');
     setStatus(`Simulation done in ${fmt((performance.now() - t0) / 1000, 1)} s: dynamic angle ${fmt(r.dynamic_angle_deg, 1)}°${r.capsized ? ' — CAPSIZED' : ''}.`);
+    // The numbers are painted first, the charts of the same run just after (unless a newer
+    // run replaced it meanwhile).
+    afterPaint(() => {
+      if (session.sim !== r) return;
+      drawSimCharts();
+      if (!performance.getEntriesByName('hw:sim-charts-drawn').length) performance.mark('hw:sim-charts-drawn');
+    });
   } catch (e) {
     if (e instanceof Cancelled) setStatus('Simulation cancelled. The page is ready.');
     else {
@@ -313,6 +367,7 @@ export async function runSimulate(opts = {}) {
   } finally {
     setBusy(null);
   }
+  return undefined;
 }
 
 export async function runSweep() {

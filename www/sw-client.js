@@ -98,9 +98,24 @@ function showOffline() {
   say(navigator.serviceWorker.controller ? `build ${BUILD} · works offline` : `build ${BUILD}`);
 }
 
+/**
+ * Run `f` once the page's first answer is over (runs.js: shown, failed or waiting for the
+ * visitor): installing fetches and hashes every file of the build, which on a small machine
+ * would take the cores from the first run. A page that never gets there (the core could not
+ * start) goes on 10 s after its load; a framed page computes nothing and does not wait.
+ */
+function afterFirstAnswer(f) {
+  const root = document.documentElement;
+  if (root.dataset.firstRun === 'over' || root.dataset.framed) { f(); return; }
+  let done = false;
+  const once = () => { if (!done) { done = true; f(); } };
+  window.addEventListener('heelwave-first-run', once, { once: true });
+  window.addEventListener('load', () => setTimeout(once, 10000), { once: true });
+}
+
 if (BUILD !== 'dev' && 'serviceWorker' in navigator && window.isSecureContext) {
   say(`build ${BUILD}`);
-  start().catch((e) => say(`build ${BUILD} · not available offline (${e && e.message ? e.message : e})`));
+  afterFirstAnswer(() => start().catch((e) => say(`build ${BUILD} · not available offline (${e && e.message ? e.message : e})`)));
 } else if (BUILD !== 'dev') {
   say(`build ${BUILD} · not available offline in this browser`);
 }

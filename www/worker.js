@@ -1,11 +1,34 @@
 // A module worker running the heelwave core. The page posts the compiled WebAssembly.Module
-// first ({type: 'init', module}), then jobs ({type: 'job', id, kind, ...}); the worker posts
-// progress and one result or error per job. A hull file arrives once as bytes
-// ({type: 'hull', name, bytes}) and is kept in the core's memory (registerHullFile): jobs
-// name it in their scenario's `hull`. Nothing here touches the network.
+// ({type: 'init', module}) and jobs ({type: 'job', id, kind, ...}); the worker posts
+// progress and one result or error per job. The worker may start before the module is
+// compiled (the page makes its workers first thing): jobs and hull files that arrive before
+// the module wait for it. A hull file arrives once as bytes ({type: 'hull', name, bytes})
+// and is kept in the core's memory (registerHullFile): jobs name it in their scenario's
+// `hull`. Nothing here touches the network. Each answer carries its job's span on the
+// clock shared with the page (`span`: [start, end], ms since the epoch of
+// performance.timeOrigin), and the worker says when its script has loaded ({type: 'loaded',
+// t}) and when its core is ready ({type: 'ready', span}), for the page's timing marks
+// (engine.js).
 import init, * as hw from './pkg/heelwave.js';
 
-let ready = null;
+/** Now, on a clock every thread of the page shares (ms). */
+const clock = () => performance.timeOrigin + performance.now();
+
+// The script and the glue are loaded and evaluated: the page measures the worker's start.
+self.postMessage({ type: 'loaded', t: clock() });
+
+let gotModule;
+/** The core instantiated (after the 'init' message), then every hull file stored, in order. */
+let ready = new Promise((resolve) => { gotModule = resolve; }).then(async (module) => {
+  const start = clock();
+  try {
+    await init({ module_or_path: module });
+  } catch (e) {
+    self.postMessage({ type: 'init-error', message: message(e) });
+    throw e;
+  }
+  self.postMessage({ type: 'ready', span: [start, clock()] });
+});
 
 function message(e) {
   return e && e.message ? e.message : String(e);
@@ -24,6 +47,21 @@ function statics(scenario, gz) {
 const jobs = {
   statics: (m) => statics(m.scenario, m.gz),
   simulate: (m) => hw.simulate(m.scenario),
+  // The case the page opened with: simulated at once unless the core's estimate says it is
+  // long (over `askAboveS` s in this page), then only the estimate comes back for
+  // the page to ask (runs.js autoRun). One job, so that no round trip through a busy page
+  // thread sits between the estimate and the run.
+  autoSimulate: (m) => {
+    let estimate = null;
+    try {
+      estimate = hw.estimateCost('simulate', m.scenario, null);
+    } catch (e) {
+      // A case the core refuses: the run says why, by the field.
+    }
+    // runs.js askText: asked when the estimate in this page's time is over askAboveS.
+    if (estimate && estimate.within_limit && estimate.seconds * m.wasmSlower > m.askAboveS) return { estimate, simulation: null };
+    return { estimate, simulation: hw.simulate(m.scenario) };
+  },
   // The stability rules' verdicts on the loading (officer-ui.js's criteria card).
   criteria: (m) => hw.criteria(m.scenario, { time_domain: false }),
   // An imported mesh against its time-domain mesh at the same loading (runs.js compareMeshes).
@@ -47,10 +85,7 @@ const jobs = {
 self.onmessage = async (ev) => {
   const m = ev.data;
   if (m.type === 'init') {
-    ready = init({ module_or_path: m.module }).catch((e) => {
-      self.postMessage({ type: 'init-error', message: message(e) });
-      throw e;
-    });
+    gotModule(m.module);
     return;
   }
   if (m.type === 'hull') {
@@ -63,7 +98,9 @@ self.onmessage = async (ev) => {
     await ready;
     const run = jobs[m.kind];
     if (!run) throw new Error(`unknown job ${m.kind}`);
-    self.postMessage({ type: 'result', id: m.id, result: run(m) });
+    const start = clock();
+    const result = run(m);
+    self.postMessage({ type: 'result', id: m.id, result, span: [start, clock()] });
   } catch (e) {
     // A WebAssembly trap (a Rust panic, running out of memory) leaves the module's memory in
     // an unknown state: the page replaces this worker (engine.js) before the next job.
