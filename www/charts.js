@@ -74,15 +74,23 @@ export function redraw(id) {
   if (v) draw(id, v.data, v.empty);
 }
 
-/** Redraw when the charts change size (debounced). */
+/**
+ * Redraw when the charts change size (debounced): when a canvas's box no longer matches the
+ * pixels it was drawn at (fit). The observer's first report of every canvas (made when
+ * observing starts) thus redraws nothing that was drawn at its size already: redrawing all
+ * the charts then cost the page's start a second drawing of each.
+ */
 export function watchResize(container) {
   let timer = 0;
-  let widths = new Map();
   const ro = new ResizeObserver((entries) => {
+    const dpr = Math.min(window.devicePixelRatio || 1, 3);
     let changed = false;
     for (const e of entries) {
-      const w = Math.round(e.contentRect.width);
-      if (widths.get(e.target) !== w) { widths.set(e.target, w); changed = true; }
+      const box = e.borderBoxSize?.[0];
+      const w = box ? box.inlineSize : e.contentRect.width;
+      const h = box ? box.blockSize : e.contentRect.height;
+      if (!last.has(e.target.id) || w < 10 || h < 10) continue; // not drawn here, or hidden
+      if (e.target.width !== Math.round(w * dpr) || e.target.height !== Math.round(h * dpr)) changed = true;
     }
     if (!changed) return;
     clearTimeout(timer);

@@ -6,7 +6,7 @@
 // (water, solver, heeling.phase_at_g_deg, and any field the core adds later), so a link
 // carries them through.
 import { session } from './session.js';
-import { inRange, rangeText, getAt, setAt, deepMerge } from './schema.js';
+import { inRange, rangeText, getAt, setAt, deepMerge, formatEnGb } from './schema.js';
 import { KNOT, waveUnits, convertRange, convertedRangeText } from './units.js';
 import * as charts from './charts.js';
 import * as state from './state.js';
@@ -55,7 +55,7 @@ export function fmtIn(v, digits = 12) {
 
 export function fmt(v, digits = 2) {
   if (v === null || v === undefined || !Number.isFinite(v)) return '—';
-  return v.toLocaleString('en-GB', { minimumFractionDigits: digits, maximumFractionDigits: digits });
+  return formatEnGb(v, digits, digits);
 }
 
 export function gravity() {

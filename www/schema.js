@@ -81,11 +81,27 @@ export function getAt(obj, path) {
   return o;
 }
 
+const formats = new Map();
+/**
+ * `v.toLocaleString('en-GB', {minimumFractionDigits: min, maximumFractionDigits: max})`,
+ * the same text, from one Intl.NumberFormat per pair of digits: toLocaleString makes a new
+ * formatter on every call, which the page's start paid some thousand times.
+ */
+export function formatEnGb(v, min, max) {
+  const key = `${min}/${max}`;
+  let f = formats.get(key);
+  if (!f) {
+    f = new Intl.NumberFormat('en-GB', { ...(min === null ? {} : { minimumFractionDigits: min }), maximumFractionDigits: max });
+    formats.set(key, f);
+  }
+  return f.format(v);
+}
+
 /** A number as a person reads it in a limit: 10000000 → "10,000,000", 1e-12 → "1e-12". */
 export function fmtLimit(v) {
   if (v !== 0 && Math.abs(v) < 1e-3) return String(v);
   if (Math.abs(v) >= 1e9) return v.toExponential().replace('e+', 'e');
-  return v.toLocaleString('en-GB', { maximumFractionDigits: 6 });
+  return formatEnGb(v, null, 6);
 }
 
 /** The range of a number field in words: "above 0 and at most 10,000,000 t". */
