@@ -312,15 +312,24 @@ async function main() {
   onChange(null, { now: true });
   if (currentCase().provisional) session.autoRun = true;
   else autoRun();
-  setupHelp();
-  setupGuided();
-  setupAnalyses({
-    module: session.module, fmt, numberBox, applyDamping, limits: session.limits,
-    currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
-  });
-  drawRuns();
-  if (!session.sim) drawSimCharts();
-  if (!session.statics) charts.draw('chart-gz', null, EMPTY.gz);
+  // The rest in short tasks, so that an answer of a worker is shown between them rather than
+  // after all of them (on a slow phone this set-up takes about a second).
+  const steps = [
+    setupHelp,
+    setupGuided,
+    () => setupAnalyses({
+      module: session.module, fmt, numberBox, applyDamping, limits: session.limits,
+      currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
+    }),
+    drawRuns,
+    () => { if (!session.sim) drawSimCharts(); },
+    () => { if (!session.statics) charts.draw('chart-gz', null, EMPTY.gz); },
+  ];
+  for (const step of steps) {
+    await new Promise((resolve) => { setTimeout(resolve, 0); });
+    step();
+  }
+  performance.mark('hw:page-set-up');
 }
 
 main().catch((e) => {

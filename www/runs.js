@@ -126,8 +126,14 @@ async function runStatics(f, runsBefore = session.runsStarted) {
     fillOwnLoading(r);
     showHydro(r, f);
     if (r.heelingError && !showCoreError(r.heelingError, 'field')) setMsg('moment-value', explain(r.heelingError).text, r.heelingError);
-    charts.draw('chart-gz', r.gz ? { gz: r.gz, heeling: r.heeling } : null, r.gzError ? `No GZ curve: ${r.gzError}` : EMPTY.gz);
     if (!performance.getEntriesByName('hw:statics-drawn').length) performance.mark('hw:statics-drawn');
+    // The GZ chart in a task of its own (a result arriving meanwhile is shown first), unless
+    // newer statics replaced these.
+    setTimeout(() => {
+      if (session.statics !== r) return;
+      charts.draw('chart-gz', r.gz ? { gz: r.gz, heeling: r.heeling } : null, r.gzError ? `No GZ curve: ${r.gzError}` : EMPTY.gz);
+      if (!performance.getEntriesByName('hw:gz-drawn').length) performance.mark('hw:gz-drawn');
+    }, 0);
     runCriteria(f, seq);
     if (session.sim && !session.simStatics) drawProfile();
     updateInfo(f);

@@ -133,6 +133,43 @@ test('the page loads the DTMB 5415 case, runs it and draws every chart', { timeo
   await done();
 });
 
+test('start-up: the statics and the first run go side by side to the two workers started early; both match the core; the criteria come after the first result', { timeout: 90000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  await page.waitForSelector('#criteria-rows tr');
+  await page.waitForFunction(() => performance.getEntriesByName('hw:sim-charts-drawn').length > 0);
+  // The page's User Timing measures (engine.js): one span per worker job, on the page's clock.
+  const t = await page.evaluate(() => Object.fromEntries(performance.getEntries()
+    .filter((e) => e.name.startsWith('hw:'))
+    .map((e) => [e.name.slice(3), [e.startTime, e.startTime + e.duration]])));
+  for (const k of ['module-compiled', 'statics script', 'run script', 'statics init', 'run init', 'statics statics', 'run autoSimulate', 'first-result', 'statics criteria']) {
+    assert.ok(t[k], `measure hw:${k} (${Object.keys(t).join(', ')})`);
+  }
+  // boot.js made both workers while the module was still compiling; they instantiate it once it is.
+  assert.ok(t['statics script'][0] < t['module-compiled'][0] && t['run script'][0] < t['module-compiled'][0], 'workers made before the compile ended');
+  assert.ok(t['run init'][0] >= t['module-compiled'][0] - 1, 'a worker instantiates the compiled module');
+  // The first run is one job (estimate, then the run): no estimate of its own before it.
+  assert.equal(t['run estimate'], undefined);
+  assert.equal(t['run simulate'], undefined, 'the first run is the estimate-and-run job');
+  // Side by side: the run began before the statics ended.
+  assert.ok(t['run autoSimulate'][0] < t['statics statics'][1], `run ${t['run autoSimulate']} beside statics ${t['statics statics']}`);
+  // The criteria wait for the first result.
+  assert.ok(t['statics criteria'][0] >= t['first-result'][0], `criteria ${t['statics criteria'][0]} after the first result ${t['first-result'][0]}`);
+  // What they show is what the core computes for the case in the address.
+  const s = scenarioOf(page.url());
+  const hydro = hw.hydrostatics(s);
+  const text = await page.textContent('#hydro-table');
+  const gm = Number(/GMt\s*([\d.]+)/.exec(text)[1]);
+  assert.ok(Math.abs(gm - hydro.gmt_m) < 0.0051, `GMt shown ${gm} vs ${hydro.gmt_m}`);
+  const expected = hw.simulate(s);
+  for (const [label, key] of [['Dynamic angle', 'dynamic_angle_deg'], ['Largest roll', 'max_roll_deg'], ['Static angle', 'static_angle_deg']]) {
+    const shown = await boxNumber(page, 'sim-numbers', label);
+    assert.ok(Math.abs(shown - expected[key]) < 0.051, `${label} ${shown} vs ${expected[key]}`);
+  }
+  for (const id of ['chart-roll', 'chart-gz', 'chart-profile']) assert.ok(await nonBlankPixels(page, id) > 3000, `${id} is drawn`);
+  await done();
+});
+
 test('following sea: simulate and sweep show the numbers the core computes', { timeout: 120000 }, async () => {
   const { page, done } = await openPage();
   await waitStatus(page, 'Simulation done');
