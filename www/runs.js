@@ -102,15 +102,19 @@ export function onChange(changed = null, { now = false } = {}) {
   staticsSeq++;
   // Counted now, not when the timer fires: a run started in the 180 ms before the statics
   // begin is newer than this change, and its status must not be replaced by "Ready".
-  const runsAtChange = session.runsStarted;
+  const runsAtChange = { runs: session.runsStarted, status: $('status').textContent };
   if (f.errors.some(([id]) => !id.startsWith('sweep-'))) { if (session.criteria) showCriteria(session.criteria, { stale: true }); }
   // At the page's start the job goes to the worker at once, ahead of the rest of the set-up.
   else if (now) runStatics(f, runsAtChange);
   else staticsTimer = setTimeout(() => runStatics(f, runsAtChange), 180);
 }
 
-/** Hydrostatics, GZ and lever for the form; says "Ready" only if no run started after `runsBefore`. */
-async function runStatics(f, runsBefore = session.runsStarted) {
+/**
+ * Hydrostatics, GZ and lever for the form; says "Ready" only if no run started after
+ * `before.runs` and the status line still says what it said then (`before.status`: a newer
+ * word, such as a refused run's, stays).
+ */
+async function runStatics(f, before = { runs: session.runsStarted, status: $('status').textContent }) {
   const seq = staticsSeq;
   try {
     const r = await staticsEngine().call('statics', { scenario: f.scenario, gz: session.options.gz });
@@ -135,10 +139,16 @@ async function runStatics(f, runsBefore = session.runsStarted) {
       if (!performance.getEntriesByName('hw:gz-drawn').length) performance.mark('hw:gz-drawn');
     }, 0);
     runCriteria(f, seq);
-    if (session.sim && !session.simStatics) drawProfile();
+    if (session.sim && !session.simStatics) {
+      // A run of this same case that finished first (the two go side by side) gets its
+      // floating; its wave profile is drawn with it.
+      if (JSON.stringify(session.simCase?.scenario) === JSON.stringify(f.scenario)) session.simStatics = r;
+      drawProfile();
+    }
     updateInfo(f);
     compareMeshes(f, r);
-    if (!session.busy && !session.asking && session.runsStarted === runsBefore) setStatus(`Ready — ${r.outline.name}, ${r.hydro.panels} panels. Change the inputs and run.`);
+    if (!session.busy && !session.asking && session.runsStarted === before.runs
+      && $('status').textContent === before.status) setStatus(`Ready — ${r.outline.name}, ${r.hydro.panels} panels. Change the inputs and run.`);
     // A moment in kN·m becomes a lever with the displacement: redo when it changed.
     if (f.provisional || (f.ui.momentBy === 'moment' && r.hydro.displacement_t !== prevDisp
       && f.momentDisplacement !== r.hydro.displacement_t)) { onChange(); return; }

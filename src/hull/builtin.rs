@@ -1,6 +1,7 @@
 //! The built-in hulls shipped in `hulls/` (embedded in the binary and the wasm module), the
 //! generators that make their files reproducibly, and the loader that turns a scenario's
-//! `hull` string (built-in name, file path contents) into a [`Hull`].
+//! `hull` string (built-in name, file path contents) into a [`Hull`]. A built-in hull is
+//! built once per process and density, then copied.
 //! Depends on: `hull::sections`, `hull::stl`, `hull::gdf`, `hull::check`.
 
 use super::{
@@ -8,6 +9,7 @@ use super::{
 };
 use crate::input::SizeCap;
 use crate::{Error, Result};
+use std::sync::{Arc, Mutex};
 
 const DTMB5415_JSON: &str = include_str!("../../hulls/dtmb5415.hull.json");
 const BOX_BARGE_JSON: &str = include_str!("../../hulls/box_barge.hull.json");
@@ -29,15 +31,39 @@ pub fn builtin_file(name: &str) -> Option<HullFile> {
     Some(HullFile::from_json(name, text).expect("built-in hull files are valid (tested)"))
 }
 
-/// A built-in hull at the given panel density.
+/// The built-in hulls built so far, by name and density (at most 3 × 3: the names and
+/// densities there are). A built-in hull is the same every time (embedded text, a fixed
+/// panelling), and building one parses its JSON, panels the sections and checks the mesh
+/// (self-intersection included): in the page's workers that was most of the first call and
+/// about 0.1 s of every call after it, for each of the four calls of a form change.
+static BUILT: Mutex<Vec<(&'static str, MeshDensity, Arc<Hull>)>> = Mutex::new(Vec::new());
+
+/// A built-in hull at the given panel density (built once per process, then a copy).
 pub fn builtin_hull(name: &str, density: MeshDensity) -> Result<Hull> {
-    match builtin_file(name) {
-        Some(f) => f.to_hull(density),
-        None => Err(Error::UnknownHull(
+    let Some(&known) = builtin_names().iter().find(|n| **n == name) else {
+        return Err(Error::UnknownHull(
             name.to_string(),
             builtin_names().join(", "),
-        )),
+        ));
+    };
+    let kept = |built: &[(&str, MeshDensity, Arc<Hull>)]| {
+        built
+            .iter()
+            .find(|(n, d, _)| *n == known && *d == density)
+            .map(|(_, _, h)| Arc::clone(h))
+    };
+    // A poisoned lock only means another thread panicked while holding it: the list itself
+    // is always whole (entries are pushed complete).
+    if let Some(h) = kept(&BUILT.lock().unwrap_or_else(|e| e.into_inner())) {
+        return Ok(Hull::clone(&h));
     }
+    let file = builtin_file(known).expect("a built-in name has its file");
+    let hull = Arc::new(file.to_hull(density)?);
+    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
+    if kept(&built).is_none() {
+        built.push((known, density, Arc::clone(&hull)));
+    }
+    Ok(Hull::clone(&hull))
 }
 
 /// The hull file formats, told by extension or, without a known one, by the contents.
@@ -271,4 +297,33 @@ pub fn box_barge_default() -> HullFile {
 /// The Wigley hull shipped as `hulls/wigley.hull.json`: L 100 m, B 10 m, T 6.25 m, D 10 m.
 pub fn wigley_default() -> HullFile {
     wigley_file(100.0, 10.0, 6.25, 10.0, 81, 33)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The kept hull is the hull built afresh: the same mesh, deck edge, dimensions and notes.
+    #[test]
+    fn a_kept_builtin_hull_equals_a_fresh_build() {
+        for name in builtin_names() {
+            for density in [MeshDensity::Coarse, MeshDensity::Medium] {
+                let fresh = builtin_file(name).unwrap().to_hull(density).unwrap();
+                for _ in 0..2 {
+                    let kept = builtin_hull(name, density).unwrap();
+                    assert_eq!(kept.mesh, fresh.mesh, "{name} {density:?}");
+                    assert_eq!(kept.deck_edge, fresh.deck_edge);
+                    assert_eq!(kept.notes, fresh.notes);
+                    assert_eq!(
+                        (kept.lpp_m, kept.depth_m, kept.ap_x_m),
+                        (fresh.lpp_m, fresh.depth_m, fresh.ap_x_m)
+                    );
+                }
+            }
+        }
+        assert!(matches!(
+            builtin_hull("no_such_hull", MeshDensity::Coarse),
+            Err(Error::UnknownHull(..))
+        ));
+    }
 }
