@@ -3,9 +3,9 @@
 // worker fetches or compiles anything. No SharedArrayBuffer, no special headers. A worker
 // can be made before the module is compiled (given the compile's promise): it loads its
 // script meanwhile and gets the module when it is there.
-// The first jobs of each worker leave User Timing measures on the page's timeline
-// (`hw:NAME init`, `hw:NAME KIND`, from the spans the worker reports), read by
-// scripts/bench-page.mjs.
+// The first jobs of each worker leave User Timing marks and measures on the page's timeline
+// (`hw:NAME KIND sent`; `hw:NAME init`, `hw:NAME KIND`, from the spans the worker reports),
+// read by scripts/bench-page.mjs and the start-up test.
 // A hull file crosses into each worker once, as bytes (`setHullFile`): the scenarios sent
 // with every job name it, and the worker's core reads it from its own memory.
 
@@ -107,6 +107,7 @@ export class Engine {
   call(kind, payload = {}, onProgress = null) {
     if (this.dead) return Promise.reject(new Cancelled());
     const id = this.next++;
+    if (id <= MEASURED_JOBS) performance.mark?.(`hw:${this.name} ${kind} sent`);
     return new Promise((resolve, reject) => {
       this.jobs.set(id, { resolve, reject, onProgress, kind });
       this.worker.postMessage({ type: 'job', id, kind, ...payload });

@@ -142,19 +142,21 @@ test('start-up: the statics and the first run go side by side to the two workers
   const t = await page.evaluate(() => Object.fromEntries(performance.getEntries()
     .filter((e) => e.name.startsWith('hw:'))
     .map((e) => [e.name.slice(3), [e.startTime, e.startTime + e.duration]])));
-  for (const k of ['module-compiled', 'statics script', 'run script', 'statics init', 'run init', 'statics statics', 'run autoSimulate', 'first-result', 'statics criteria']) {
+  for (const k of ['module-compiled', 'statics statics sent', 'run autoSimulate sent', 'statics script', 'run script', 'statics init', 'run init', 'statics statics', 'run autoSimulate', 'first-result', 'statics criteria sent', 'statics criteria']) {
     assert.ok(t[k], `measure hw:${k} (${Object.keys(t).join(', ')})`);
   }
   // boot.js made both workers while the module was still compiling; they instantiate it once it is.
   assert.ok(t['statics script'][0] < t['module-compiled'][0] && t['run script'][0] < t['module-compiled'][0], 'workers made before the compile ended');
-  assert.ok(t['run init'][0] >= t['module-compiled'][0] - 1, 'a worker instantiates the compiled module');
+  for (const w of ['statics', 'run']) assert.ok(t[`${w} init`][0] >= t[`${w} script`][1], `${w}: the core instantiated once the script has loaded`);
   // The first run is one job (estimate, then the run): no estimate of its own before it.
   assert.equal(t['run estimate'], undefined);
   assert.equal(t['run simulate'], undefined, 'the first run is the estimate-and-run job');
-  // Side by side: the run began before the statics ended.
-  assert.ok(t['run autoSimulate'][0] < t['statics statics'][1], `run ${t['run autoSimulate']} beside statics ${t['statics statics']}`);
+  // Side by side: both jobs were sent at once, each before the other's answer (when each
+  // worker starts it depends on its own start-up).
+  assert.ok(t['run autoSimulate sent'][0] < t['statics statics'][1], `run sent ${t['run autoSimulate sent']}, statics ${t['statics statics']}`);
+  assert.ok(t['statics statics sent'][0] < t['run autoSimulate'][1], `statics sent ${t['statics statics sent']}, run ${t['run autoSimulate']}`);
   // The criteria wait for the first result.
-  assert.ok(t['statics criteria'][0] >= t['first-result'][0], `criteria ${t['statics criteria'][0]} after the first result ${t['first-result'][0]}`);
+  assert.ok(t['statics criteria sent'][0] >= t['first-result'][0], `criteria sent ${t['statics criteria sent'][0]}, first result ${t['first-result'][0]}`);
   // What they show is what the core computes for the case in the address.
   const s = scenarioOf(page.url());
   const hydro = hw.hydrostatics(s);
