@@ -283,7 +283,12 @@ function setupHelp() {
 async function main() {
   // Framed by another site: the page hides itself (frame-guard.js) and computes nothing.
   if (document.documentElement.dataset.framed) return;
-  session.module = await compileCore();
+  // The workers of the statics and the first run start now and load their scripts while the
+  // module compiles; each gets the compiled module when it is there (engine.js).
+  const compiled = compileCore();
+  warmUp(compiled);
+  session.module = await compiled;
+  performance.mark('hw:module-compiled');
   await init({ module_or_path: session.module });
   performance.mark('hw:module-ready');
   session.hw = hw;
@@ -297,8 +302,6 @@ async function main() {
   buildOfficerFields();
   buildSeaFields();
   wire();
-  setupHelp();
-  setupGuided();
   $('version').textContent = hw.version();
   const hull = $('hull');
   for (const name of hw.builtinHulls()) {
@@ -307,13 +310,6 @@ async function main() {
     o.textContent = HULL_LABELS[name] || name;
     hull.append(o);
   }
-  // Both workers start instantiating the core at once: the statics and the first run go side
-  // by side.
-  warmUp();
-  setupAnalyses({
-    module: session.module, fmt, numberBox, applyDamping, limits: session.limits,
-    currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
-  });
   const r = restore();
   const notes = [...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })];
   if (notes.length) showNotice(notes);
@@ -324,16 +320,32 @@ async function main() {
   // The link's sweep runs when it has some, else the ones kept in this browser.
   session.runs = r.runs ?? state.loadRuns();
   if (r.runs) state.saveRuns(session.runs);
-  drawRuns();
-  drawSimCharts();
-  charts.draw('chart-gz', null, EMPTY.gz);
   setStatus('Computing the hydrostatics…', 'busy');
+  // The form's case goes to the workers first, the rest of the page is set up while they
+  // compute: the statics and the first run side by side, so the charts say something as soon
+  // as they can; a moment in kN·m needs the statics' displacement first. A long case (a
+  // crafted link) waits for the visitor's yes (runs.js autoRun).
   onChange(null, { now: true });
-  // The first run of the case shown, beside the statics (not after them), so the charts say
-  // something as soon as they can; a moment in kN·m needs the statics' displacement first.
-  // A long case (a crafted link) waits for the visitor's yes (runs.js autoRun).
   if (currentCase().provisional) session.autoRun = true;
   else autoRun();
+  // The rest in short tasks, so that an answer of a worker is shown between them rather than
+  // after all of them (on a slow phone this set-up takes about a second).
+  const steps = [
+    setupHelp,
+    setupGuided,
+    () => setupAnalyses({
+      module: session.module, fmt, numberBox, applyDamping, limits: session.limits,
+      currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },
+    }),
+    drawRuns,
+    () => { if (!session.sim) drawSimCharts(); },
+    () => { if (!session.statics) charts.draw('chart-gz', null, EMPTY.gz); },
+  ];
+  for (const step of steps) {
+    await new Promise((resolve) => { setTimeout(resolve, 0); });
+    step();
+  }
+  performance.mark('hw:page-set-up');
 }
 
 main().catch((e) => {
