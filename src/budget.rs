@@ -28,7 +28,8 @@
 //! Depends on: `inputs`, `hydrostatics` (the upright table), `simulation` (the start-up's
 //! length and its evaluation rate, [`periods_of`], [`evaluation_rate_at`]), `analysis`
 //! (the time-domain RAO's run length), `hydro_source`, `sea::strip` (the panels of the
-//! strip expansion), `sea::excitation`, `waves`, serde, `error`.
+//! strip expansion), `sea::excitation`, `radiation` (the memory fit's table), `waves`, serde,
+//! `error`.
 
 use crate::hydrostatics;
 use crate::inputs::Inputs;
@@ -252,6 +253,33 @@ fn startup_s(te: Option<f64>) -> f64 {
     }
 }
 
+/// Strip-theory frequencies of the radiation memory's fit (`radiation::HeavePitchMemory`):
+/// its table at zero speed and the encounter frequency once more at zero speed for the
+/// speed part of the damping; 0 with constant radiation or panel-code coefficients (read,
+/// not computed). Measured: the default regular-wave `simulate` takes 3.8 s with memory
+/// against 0.23 s without (quiet machine, native), where this prices 46 × 26 solves, 4.8 s.
+fn memory_frequencies(inputs: &Inputs) -> f64 {
+    let strip = inputs.hydrodynamics == crate::hydro_source::Hydrodynamics::Strip;
+    if strip && inputs.radiation == crate::radiation::Radiation::Memory {
+        crate::radiation::TABLE_FREQUENCIES as f64 + 1.0
+    } else {
+        0.0
+    }
+}
+
+/// [`MEMORY_STEP_FACTOR`] with the radiation memory, else 1.
+fn memory_steps(inputs: &Inputs) -> f64 {
+    if inputs.radiation == crate::radiation::Radiation::Memory {
+        MEMORY_STEP_FACTOR
+    } else {
+        1.0
+    }
+}
+
+/// More steps with the radiation memory: its states join the error norm (the 30-minute sea
+/// of `examples/memory_sea_run.rs`: 22 334 right-hand sides against 18 974, 1.18×).
+const MEMORY_STEP_FACTOR: f64 = 1.18;
+
 /// Estimate what `work` costs on the resolved `inputs` of command `command`.
 pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estimate> {
     let panels = inputs.ship.hull.mesh.panel_count();
@@ -303,12 +331,13 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             };
             runs = branches;
             simulated = startup_s(te) + branches as f64 * each;
-            evaluations = rate * simulated;
+            evaluations = rate * simulated * memory_steps(inputs);
             integrals += STABILITY_INTEGRALS + evaluations * sea_factor(inputs);
             if strip && te.is_some() {
                 solves += STRIP_SOLVES_PER_FREQUENCY;
                 solves += sea_frequencies(inputs) as f64 * STRIP_SOLVES_PER_FREQUENCY;
             }
+            solves += memory_frequencies(inputs) * STRIP_SOLVES_PER_FREQUENCY;
             if inputs.sea.is_some() {
                 field("sea_state.component_count");
             }
@@ -337,11 +366,12 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             field("--record");
             runs = seeds * (1 + branches);
             simulated = seeds as f64 * (startup_s(te) + record + branches as f64 * each);
-            evaluations = rate * simulated;
+            evaluations = rate * simulated * memory_steps(inputs);
             integrals += STABILITY_INTEGRALS + evaluations * sea_factor(inputs);
             if strip {
                 solves += sea_frequencies(inputs) as f64 * STRIP_SOLVES_PER_FREQUENCY;
             }
+            solves += memory_frequencies(inputs) * STRIP_SOLVES_PER_FREQUENCY;
             for f in ["sea_state.component_count", "solver.rtol", "solver.atol"] {
                 field(f);
             }

@@ -326,3 +326,29 @@ fn onsets_branch_with_the_memory_states() {
         "forgetting the memory changed nothing: {f} vs {st}"
     );
 }
+
+#[test]
+fn the_budget_prices_the_memory_fit_and_its_extra_steps() {
+    use heelwave::budget::{STRIP_SOLVES_PER_FREQUENCY, STRIP_SOLVE_SECONDS};
+    let null = serde_json::Value::Null;
+    let of = |json: &str| {
+        let s: Scenario = serde_json::from_str(json).unwrap();
+        heelwave::api::estimate("simulate", &s, &null, None).unwrap()
+    };
+    let constant = of(r#"{"wave":{},"radiation":"constant"}"#);
+    let memory = of(r#"{"wave":{},"radiation":"memory"}"#);
+    // The fit's table and the speed term's zero-speed evaluation: 46 strip-theory frequencies.
+    let table = (heelwave::radiation::TABLE_FREQUENCIES as f64 + 1.0) * STRIP_SOLVES_PER_FREQUENCY;
+    assert!((memory.strip_solves - constant.strip_solves - table).abs() < 1e-9);
+    assert!((memory.evaluations / constant.evaluations - 1.18).abs() < 1e-9);
+    // Measured on a quiet machine: 3.8 s with memory against 0.23 s without; the priced
+    // difference is the table's solves (4.8 s) and the extra steps, within 1.5× of 3.6 s.
+    let extra = memory.seconds - constant.seconds;
+    assert!(
+        extra > table * STRIP_SOLVE_SECONDS && extra < 1.5 * 3.6,
+        "{extra} s"
+    );
+    // Without radiation coefficients nothing is fitted (and the run is refused anyway).
+    let none = of(r#"{"wave":{},"hydrodynamics":"none"}"#);
+    assert_eq!(none.strip_solves, 0.0);
+}
