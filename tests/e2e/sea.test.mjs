@@ -234,3 +234,25 @@ test('roll statistics without the moment in a sea state', { timeout: 240000 }, a
   assert.ok(text.includes(`Largest roll in an hour (Weibull)${shown}`), `${text} has ${shown}`);
   await done();
 });
+
+test('the radiation choice: memory from a link is priced and asked about, runs with its fit, and is hidden with no radiation coefficients', { timeout: 300000 }, async () => {
+  const memory = { wave: {}, radiation: 'memory' };
+  const est = hw.estimateCost('simulate', memory, null);
+  const constant = hw.estimateCost('simulate', { wave: {} }, null);
+  assert.ok(est.seconds > constant.seconds + 4, `the fit is priced: ${est.seconds} s against ${constant.seconds} s`);
+  const { page, done } = await openPage({ hash: linkOf(memory) });
+  await page.waitForSelector('#ask-run', { state: 'visible', timeout: 60000 });
+  assert.equal(await page.inputValue('#radiation'), 'memory', 'the link sets the choice');
+  assert.equal(await page.isVisible('#f-radiation'), true);
+  await page.click('#ask-run-yes');
+  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Simulation done'), null, { timeout: 240000 });
+  assert.match(await page.textContent('#sim-notes'), /radiation memory \(Cummins form\) for heave and pitch/);
+  const sim = await page.evaluate(async () => (await import('./session.js')).session.sim);
+  const direct = hw.simulate(memory);
+  assert.ok(Math.abs(direct.dynamic_angle_deg - sim.dynamic_angle_deg) < 1e-9, `${direct.dynamic_angle_deg} vs ${sim.dynamic_angle_deg}`);
+  // No radiation coefficients: the choice is hidden and the case runs with constant forces.
+  await page.selectOption('#hydro', 'none');
+  assert.equal(await page.isVisible('#f-radiation'), false);
+  await page.waitForFunction(() => /"radiation":"constant"/.test(decodeURIComponent(location.hash)));
+  await done();
+});
