@@ -6,9 +6,8 @@
 //! the ship's hydrostatic stiffness C and inertia, strip theory's Froude–Krylov and
 //! diffraction excitation at each frequency, and the radiation coefficients A and B the
 //! time-domain model holds constant (strip theory at the sea's peak frequency, the
-//! representative wave of `simulation`); with radiation memory (the Cummins form) the
-//! closure below would give strip theory's A(ω), B(ω) at each frequency instead. The
-//! frequency-dependent RAO is printed beside it for scale.
+//! representative wave of `simulation`); with `radiation: memory` (the Cummins form, a
+//! second test) strip theory's A(ω), B(ω) at each frequency, held to the same bounds.
 //!
 //! What is held, each with its own tolerance (measured in brackets, seed 31):
 //! - the Welch estimate of the response spectrum against |RAO|² times the Welch estimate of
@@ -25,6 +24,9 @@
 //!   within 12 % (heave +4.6 %, pitch +6.8 %): here the realisation counts (80 components with exact amplitudes and
 //!   random phases; what fluctuates are the cross terms of components closer than the
 //!   record's resolution).
+//!
+//! With radiation memory, against the RAO of strip theory's coefficients at each frequency:
+//! sums heave −1.0 %, pitch +1.9 %; worst groups +14.7 %, +15.6 %; variances +5.5 %, +7.6 %.
 //!
 //! Band energies against the target spectrum are printed, not held: over 25 minutes they
 //! spread by up to 26 % (the elevation's own bands hold 12 % over three hours,
@@ -49,10 +51,24 @@ const VARIANCE_BOUND: f64 = 0.12;
 
 #[test]
 fn small_wave_heave_and_pitch_spectra_follow_the_linear_raos() {
+    spectra_follow_the_linear_raos("constant");
+}
+
+/// With radiation memory the time domain's radiation is strip theory's A(ω), B(ω) at every
+/// frequency (within the fit's errors, `tests/radiation_memory.rs`), so the RAO it is held
+/// to is the one with the coefficients of each frequency, to the same bounds.
+#[test]
+fn with_radiation_memory_the_spectra_follow_the_raos_of_every_frequency() {
+    spectra_follow_the_linear_raos("memory");
+}
+
+/// The run with `radiation` (`constant` or `memory`) against the linear RAO of the same
+/// radiation model.
+fn spectra_follow_the_linear_raos(radiation: &str) {
     let (hs, tp, gamma) = (1.0, 10.0, 3.3);
     let scenario = Scenario::from_json(&format!(
         r#"{{"sea_state":{{"spectrum":"jonswap","hs_m":{hs},"tp_s":{tp},"gamma":{gamma},"component_count":80,"seed":31,"heading_deg":180}},
-            "speed_m_s":0,"duration_s":1560,"heeling":{{"lever_m":0}}}}"#
+            "speed_m_s":0,"duration_s":1560,"heeling":{{"lever_m":0}},"radiation":"{radiation}"}}"#
     ))
     .unwrap();
     let inputs = heelwave::resolve::resolve(&scenario, None).unwrap();
@@ -90,7 +106,7 @@ fn small_wave_heave_and_pitch_spectra_follow_the_linear_raos() {
         (c.a11, c.b11) = (peak.a11, peak.b11);
         Ok(c)
     };
-    let linear = rao(&inputs.ship, constant, &grid, 0.0, PI).unwrap();
+    let held_constant = rao(&inputs.ship, constant, &grid, 0.0, PI).unwrap();
     let by_frequency = rao(
         &inputs.ship,
         |om| model.coefficients(om, 0.0, PI),
@@ -99,6 +115,12 @@ fn small_wave_heave_and_pitch_spectra_follow_the_linear_raos() {
         PI,
     )
     .unwrap();
+    // The RAO of the radiation model the run integrates.
+    let linear = if radiation == "memory" {
+        by_frequency.clone()
+    } else {
+        held_constant
+    };
     // |response / a|²: heave (m/m)², pitch (rad/m)² = (pitch_per_ka · k)².
     let h2 = |r: &[heelwave::hydrodynamics::Rao], om: f64, pitch: bool| {
         let v = |i: usize| {
@@ -149,7 +171,7 @@ fn small_wave_heave_and_pitch_spectra_follow_the_linear_raos() {
         }
         let sum_err = sum_est / sum_lin - 1.0;
         eprintln!(
-            "{name}: {bins} bins (ω: error %) {}; worst of {groups} groups of 3 bins {:+.2} %, sum {:+.2} % against |RAO|²·S_ηη(run)",
+            "{radiation}, {name}: {bins} bins (ω: error %) {}; worst of {groups} groups of 3 bins {:+.2} %, sum {:+.2} % against |RAO|²·S_ηη(run)",
             per_bin.join(" "),
             100.0 * worst,
             100.0 * sum_err
