@@ -240,7 +240,7 @@ export function readForm() {
   set('duration_s', num('duration', 'duration_s') ?? session.base.duration_s);
   set('initial_heel_deg', num('heel0', 'initial_heel_deg') ?? defaults.initial_heel_deg);
   set('hydrodynamics', $('hydro').value);
-  set('radiation', $('hydro').value === 'none' ? 'constant' : $('radiation').value);
+  set('radiation', $('radiation').value);
   readOfficer(s, num, { hullChoice, by: u.momentBy, file });
 
   const sw = session.options.sweep;
@@ -440,8 +440,6 @@ export function updateVisibility() {
   $('wave-fields').hidden = radio('sea') !== 'wave';
   $('sea-fields').hidden = radio('sea') !== 'irregular';
   $('heading-group').hidden = radio('sea') === 'still';
-  // Memory needs radiation coefficients: none has none.
-  $('f-radiation').hidden = $('hydro').value === 'none';
   seaVisibility();
   // In a sea from a spectrum the moment comes on at the end of the start-up: no crest rule.
   $('f-crest').hidden = radio('sea') === 'irregular' && $('sea-state-spectrum').value !== 'components';

@@ -235,7 +235,7 @@ test('roll statistics without the moment in a sea state', { timeout: 240000 }, a
   await done();
 });
 
-test('the radiation choice: memory from a link is priced and asked about, runs with its fit, and is hidden with no radiation coefficients', { timeout: 300000 }, async () => {
+test('the radiation choice: memory from a link is priced and asked about, runs with its fit, and with no radiation coefficients says what to choose', { timeout: 300000 }, async () => {
   const memory = { wave: {}, radiation: 'memory' };
   const est = hw.estimateCost('simulate', memory, null);
   const constant = hw.estimateCost('simulate', { wave: {} }, null);
@@ -250,9 +250,13 @@ test('the radiation choice: memory from a link is priced and asked about, runs w
   const sim = await page.evaluate(async () => (await import('./session.js')).session.sim);
   const direct = hw.simulate(memory);
   assert.ok(Math.abs(direct.dynamic_angle_deg - sim.dynamic_angle_deg) < 1e-9, `${direct.dynamic_angle_deg} vs ${sim.dynamic_angle_deg}`);
-  // No radiation coefficients: the choice is hidden and the case runs with constant forces.
+  // No radiation coefficients: the core's refusal in the page's words, next to the choice
+  // (which a link keeps as it was given: the form does not change it behind the visitor).
   await page.selectOption('#hydro', 'none');
-  assert.equal(await page.isVisible('#f-radiation'), false);
+  await page.click('#run-simulate');
+  await page.waitForFunction(() => document.getElementById('radiation-msg').textContent.length > 0, null, { timeout: 60000 });
+  assert.match(await page.textContent('#radiation-msg'), /choose strip theory under Radiation and diffraction, or constant radiation forces/);
+  await page.selectOption('#radiation', 'constant');
   await page.waitForFunction(() => /"radiation":"constant"/.test(decodeURIComponent(location.hash)));
   await done();
 });
