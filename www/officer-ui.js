@@ -3,7 +3,8 @@
 // criteria card and the weather criterion's GZ chart (canvas 2D, drawn here because the
 // marks are the criteria's, not the core's plot).
 import { session } from './session.js';
-import { rangeText, setAt } from './schema.js';
+import { setAt } from './schema.js';
+import { schemaField, schemaSpec } from './field-ui.js';
 import {
   fieldId, LABELS, HINTS, FORM_LABELS, GROUPS, CAUSE_OPTIONS, causeFields, isCause, verdictOf, weatherGeometry,
 } from './officer.js';
@@ -11,56 +12,11 @@ import {
 const $ = (id) => document.getElementById(id);
 export const DIMENSIONS = 'dimensions';
 
-function spec(path) {
-  const f = session.schema.byPath.get(path);
-  if (!f) throw new Error(`the core's schema has no field ${path}`);
-  return f;
-}
+const spec = schemaSpec;
 
-/** One field of the form, made from the schema: label, input (or select, checkbox), unit, message. */
+/** One field of the form, in the officer's words. */
 function makeField(path) {
-  const f = spec(path);
-  const id = fieldId(path);
-  const div = document.createElement('div');
-  div.className = 'field';
-  div.id = `f-${id}`;
-  if (f.kind === 'boolean') {
-    div.className = 'field check-field';
-    const label = document.createElement('label');
-    label.className = 'check';
-    const cb = document.createElement('input');
-    cb.type = 'checkbox'; cb.id = id;
-    label.append(cb, ` ${LABELS[path] || path}`);
-    label.title = f.description;
-    div.append(label);
-    return div;
-  }
-  const label = document.createElement('label');
-  label.htmlFor = id;
-  label.textContent = LABELS[path] || path;
-  if (HINTS[path]) { const h = document.createElement('span'); h.className = 'hint'; h.textContent = ` ${HINTS[path]}`; label.append(h); }
-  label.title = f.description;
-  const msg = document.createElement('p');
-  msg.className = 'msg'; msg.id = `${id}-msg`;
-  if (f.kind === 'choice') {
-    const sel = document.createElement('select');
-    sel.id = id; sel.setAttribute('aria-describedby', msg.id);
-    for (const c of f.choices) { const o = document.createElement('option'); o.value = c; o.textContent = FORM_LABELS[c] || c; sel.append(o); }
-    div.append(label, sel, msg);
-    return div;
-  }
-  const iu = document.createElement('div');
-  iu.className = 'iu';
-  const input = document.createElement('input');
-  input.id = id; input.inputMode = 'decimal';
-  input.setAttribute('aria-describedby', msg.id);
-  input.placeholder = f.default != null ? String(f.default) : (f.optional ? 'not given' : '');
-  input.title = `${f.description} (${rangeText(f)})`;
-  const unit = document.createElement('span');
-  unit.className = 'unit'; unit.textContent = f.unit || '–';
-  iu.append(input, unit);
-  div.append(label, iu, msg);
-  return div;
+  return schemaField(path, { label: LABELS[path], hint: HINTS[path], choice: (c) => FORM_LABELS[c], absent: 'not given' });
 }
 
 /** Make every field of officer.js's groups, and the cause choices of "Moment given by". */

@@ -3,7 +3,7 @@
 // into the scenario, writing a scenario's sea back, which fields a spectrum shows, and the
 // line under them (what the sea is). Only textContent reaches the page.
 import { session } from './session.js';
-import { rangeText } from './schema.js';
+import { schemaField, schemaSpec } from './field-ui.js';
 import { fieldId } from './officer.js';
 import {
   SEA_LABELS, SEA_HINTS, SPECTRUM_LABELS, SHOWN, SEA_NUMBERS, SEA_MORE, parseComponents, componentsText,
@@ -11,45 +11,14 @@ import {
 
 const $ = (id) => document.getElementById(id);
 
-function spec(path) {
-  const f = session.schema.byPath.get(path);
-  if (!f) throw new Error(`the core's schema has no field ${path}`);
-  return f;
-}
+const spec = schemaSpec;
 
-/** One field made from the schema: label (with its hint), input or select, unit, message. */
+/** One sea-state field, in the sea's words (the seed and the count are whole numbers). */
 function makeField(path) {
-  const f = spec(path);
-  const id = fieldId(path);
-  const div = document.createElement('div');
-  div.className = 'field';
-  div.id = `f-${id}`;
-  const label = document.createElement('label');
-  label.htmlFor = id;
-  label.textContent = SEA_LABELS[path] || path;
-  if (SEA_HINTS[path]) { const h = document.createElement('span'); h.className = 'hint'; h.textContent = ` ${SEA_HINTS[path]}`; label.append(h); }
-  label.title = f.description;
-  const msg = document.createElement('p');
-  msg.className = 'msg'; msg.id = `${id}-msg`;
-  if (f.kind === 'choice') {
-    const sel = document.createElement('select');
-    sel.id = id; sel.setAttribute('aria-describedby', msg.id);
-    for (const c of f.choices) { const o = document.createElement('option'); o.value = c; o.textContent = SPECTRUM_LABELS[c] || c; sel.append(o); }
-    div.append(label, sel, msg);
-    return div;
-  }
-  const iu = document.createElement('div');
-  iu.className = 'iu';
-  const input = document.createElement('input');
-  input.id = id; input.inputMode = path === 'sea_state.seed' || path === 'sea_state.component_count' ? 'numeric' : 'decimal';
-  input.setAttribute('aria-describedby', msg.id);
-  input.placeholder = f.default != null ? String(f.default) : (f.optional ? 'from the spectrum' : '');
-  input.title = `${f.description} (${rangeText(f)})`;
-  const unit = document.createElement('span');
-  unit.className = 'unit'; unit.textContent = f.unit || '–';
-  iu.append(input, unit);
-  div.append(label, iu, msg);
-  return div;
+  const whole = path === 'sea_state.seed' || path === 'sea_state.component_count';
+  return schemaField(path, {
+    label: SEA_LABELS[path], hint: SEA_HINTS[path], choice: (c) => SPECTRUM_LABELS[c], inputMode: whole ? 'numeric' : 'decimal', absent: 'from the spectrum',
+  });
 }
 
 /** Make the sea-state fields from the core's schema (app.js, at start-up). */
