@@ -1,6 +1,6 @@
 //! Time histories of a run: the roll with the moment's onset, the still-water static angle
 //! and the dynamic-angle peak marked (`draw_roll`), and heave and pitch on two axes
-//! (`draw_motions`). The window starts a little before the onset: the start-up before it
+//! (`draw_motions`, drawn by `draw_two_axes`, which the sea chart shares). The window starts a little before the onset: the start-up before it
 //! (ramping the wave in and settling) is in the data but says nothing about the response.
 //! Depends on: plotters, `outputs` (the `simulate()` result), `plot::style`.
 
@@ -272,7 +272,6 @@ pub fn draw_motions<DB: DrawingBackend>(
     };
     let (h0, h1) = range(&heave);
     let (p0, p1) = range(&pitch);
-    let s = |v: f64| style.ipx(v);
     let entries: Vec<Entry> = vec![
         (
             Mark::Line(PALETTE[5], 2.0),
@@ -288,55 +287,101 @@ pub fn draw_motions<DB: DrawingBackend>(
         ),
     ];
     with_legend(area, style, &entries, |top| {
-        // Two y axes: the frame's builder has no right label area, so this one is built here.
-        let mut chart = ChartBuilder::on(top)
-            .caption("Heave and pitch", style.font(17.0))
-            .margin(style.px(10.0))
-            .x_label_area_size(style.px(42.0))
-            .y_label_area_size(style.px(58.0))
-            .right_y_label_area_size(style.px(58.0))
-            .build_cartesian_2d(win.0..win.1, h0..h1)
-            .map_err(err)?
-            .set_secondary_coord(win.0..win.1, p0..p1);
-        let (fx, fh, fp) = (
-            tick_format(win.0, win.1),
-            tick_format(h0, h1),
-            tick_format(p0, p1),
-        );
-        chart
-            .configure_mesh()
-            .x_desc("time t (s)")
-            .y_desc("heave (m)")
-            .x_label_formatter(&fx)
-            .y_label_formatter(&fh)
-            .label_style(style.font(13.0))
-            .axis_desc_style(style.font(14.0))
-            .light_line_style(RGBColor(235, 235, 235))
-            .bold_line_style(RGBColor(210, 210, 210))
-            .draw()
-            .map_err(err)?;
-        chart
-            .configure_secondary_axes()
-            .y_desc("pitch θ (deg)")
-            .y_label_formatter(&fp)
-            .label_style(style.font(13.0))
-            .axis_desc_style(style.font(14.0))
-            .draw()
-            .map_err(err)?;
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(sim.t_moment_s, h0), (sim.t_moment_s, h1)],
-                s(6.0),
-                s(4.0),
-                style.stroke(GREY, 1.5),
-            ))
-            .map_err(err)?;
-        chart
-            .draw_series(LineSeries::new(heave, style.stroke(PALETTE[5], 2.0)))
-            .map_err(err)?;
-        chart
-            .draw_secondary_series(LineSeries::new(pitch, style.stroke(PALETTE[1], 2.0)))
-            .map_err(err)?;
-        Ok(())
+        draw_two_axes(
+            top,
+            style,
+            "Heave and pitch",
+            (win, sim.t_moment_s),
+            Axis {
+                desc: "heave (m)",
+                range: (h0, h1),
+                points: heave,
+                stroke: (PALETTE[5], 2.0),
+            },
+            Axis {
+                desc: "pitch θ (deg)",
+                range: (p0, p1),
+                points: pitch,
+                stroke: (PALETTE[1], 2.0),
+            },
+        )
     })
+}
+
+/// One y axis of [`draw_two_axes`]: its description, range, line and the line's colour and
+/// width (px at scale 1).
+pub(super) struct Axis<'a> {
+    pub desc: &'a str,
+    pub range: (f64, f64),
+    pub points: Vec<(f64, f64)>,
+    pub stroke: (RGBColor, f64),
+}
+
+/// A time chart with a left and a right y axis, one line each, and the moment's onset
+/// `t_moment` (s) dashed over the time window `t` (s): the heave-and-pitch chart and the sea
+/// chart. The frame's builder (`Frame`) has no right label area, so this one is built here.
+pub(super) fn draw_two_axes<DB: DrawingBackend>(
+    top: &DrawingArea<DB, Shift>,
+    style: &Style,
+    caption: &str,
+    (t, t_moment): ((f64, f64), f64),
+    left: Axis<'_>,
+    right: Axis<'_>,
+) -> PlotResult {
+    let ((y0, y1), (z0, z1)) = (left.range, right.range);
+    let mut chart = ChartBuilder::on(top)
+        .caption(caption, style.font(17.0))
+        .margin(style.px(10.0))
+        .x_label_area_size(style.px(42.0))
+        .y_label_area_size(style.px(58.0))
+        .right_y_label_area_size(style.px(58.0))
+        .build_cartesian_2d(t.0..t.1, y0..y1)
+        .map_err(err)?
+        .set_secondary_coord(t.0..t.1, z0..z1);
+    let (fx, fy, fz) = (
+        tick_format(t.0, t.1),
+        tick_format(y0, y1),
+        tick_format(z0, z1),
+    );
+    chart
+        .configure_mesh()
+        .x_desc("time t (s)")
+        .y_desc(left.desc)
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .draw()
+        .map_err(err)?;
+    chart
+        .configure_secondary_axes()
+        .y_desc(right.desc)
+        .y_label_formatter(&fz)
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(DashedLineSeries::new(
+            vec![(t_moment, y0), (t_moment, y1)],
+            style.ipx(6.0),
+            style.ipx(4.0),
+            style.stroke(GREY, 1.5),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            left.points,
+            style.stroke(left.stroke.0, left.stroke.1),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(LineSeries::new(
+            right.points,
+            style.stroke(right.stroke.0, right.stroke.1),
+        ))
+        .map_err(err)?;
+    Ok(())
 }

@@ -5,8 +5,9 @@
 //! threshold's estimate and interval (`draw_exceedance`), and how the estimates converge
 //! with the number of samples (`draw_convergence`).
 //! Depends on: plotters, `outputs` (the `simulate()` and `probability()` results),
-//! `plot::style`.
+//! `plot::style`, `plot::roll` (the two-axis time chart).
 
+use super::roll::{draw_two_axes, Axis};
 use super::style::{fit_caption, tick_format, with_legend, Entry, Frame, Mark, Style};
 use super::{err, PlotResult, PALETTE};
 use crate::outputs::{ProbabilityOut, SimulationOut};
@@ -59,7 +60,6 @@ pub fn draw_sea_record<DB: DrawingBackend>(
     let t1 = t.last().copied().filter(|x| *x > t0).unwrap_or(t0 + 1.0);
     let (e0, e1) = range_of(eta.iter().map(|p| p.1));
     let (r0, r1) = range_of(roll.iter().map(|p| p.1));
-    let s = |v: f64| style.ipx(v);
     let hs = sim.sea_state.as_ref().map(|x| x.hs_m);
     let entries: Vec<Entry> = vec![
         (
@@ -88,55 +88,24 @@ pub fn draw_sea_record<DB: DrawingBackend>(
         ],
     );
     with_legend(area, style, &entries, |top| {
-        let mut chart = ChartBuilder::on(top)
-            .caption(caption, style.font(17.0))
-            .margin(style.px(10.0))
-            .x_label_area_size(style.px(42.0))
-            .y_label_area_size(style.px(58.0))
-            .right_y_label_area_size(style.px(58.0))
-            .build_cartesian_2d(t0..t1, e0..e1)
-            .map_err(err)?
-            .set_secondary_coord(t0..t1, r0..r1);
-        let (fx, fe, fr) = (
-            tick_format(t0, t1),
-            tick_format(e0, e1),
-            tick_format(r0, r1),
-        );
-        chart
-            .configure_mesh()
-            .x_desc("time t (s)")
-            .y_desc("elevation at G (m)")
-            .x_label_formatter(&fx)
-            .y_label_formatter(&fe)
-            .label_style(style.font(13.0))
-            .axis_desc_style(style.font(14.0))
-            .light_line_style(RGBColor(235, 235, 235))
-            .bold_line_style(RGBColor(210, 210, 210))
-            .draw()
-            .map_err(err)?;
-        chart
-            .configure_secondary_axes()
-            .y_desc("roll φ (deg)")
-            .y_label_formatter(&fr)
-            .label_style(style.font(13.0))
-            .axis_desc_style(style.font(14.0))
-            .draw()
-            .map_err(err)?;
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(sim.t_moment_s, e0), (sim.t_moment_s, e1)],
-                s(6.0),
-                s(4.0),
-                style.stroke(GREY, 1.5),
-            ))
-            .map_err(err)?;
-        chart
-            .draw_series(LineSeries::new(eta, style.stroke(PALETTE[5], 1.5)))
-            .map_err(err)?;
-        chart
-            .draw_secondary_series(LineSeries::new(roll, style.stroke(PALETTE[0], 2.0)))
-            .map_err(err)?;
-        Ok(())
+        draw_two_axes(
+            top,
+            style,
+            &caption,
+            ((t0, t1), sim.t_moment_s),
+            Axis {
+                desc: "elevation at G (m)",
+                range: (e0, e1),
+                points: eta,
+                stroke: (PALETTE[5], 1.5),
+            },
+            Axis {
+                desc: "roll φ (deg)",
+                range: (r0, r1),
+                points: roll,
+                stroke: (PALETTE[0], 2.0),
+            },
+        )
     })
 }
 
