@@ -46,6 +46,7 @@ pub mod wamit;
 pub use rao::{rao, stiffness, Rao, Stiffness};
 pub use strip::{StripCost, StripModel, StripOptions};
 
+use crate::fast_math::sin_cos_reduced;
 use crate::pressure::{for_each_wetted, BodyMesh, Pose, StillWater, Workspace};
 use crate::ship::Ship;
 use crate::Result;
@@ -198,7 +199,12 @@ fn fk_triangle(
     let mut point = |l: [f64; 3], w: f64| {
         let p = r[0] * l[0] + r[1] * l[1] + r[2] * l[2];
         let depth_z = p.z + zg;
-        let v = Complex::from_polar(w * (-k * depth_z).exp(), k * p.x * cos_mu);
+        // The phase by the reduced polynomial sin/cos (within 2 ulp of std's): std's
+        // `sin_cos` was the largest part of a sea command's set-up (perf), which evaluates
+        // this integral at every frequency of the diffraction grid.
+        let (sin, cos) = sin_cos_reduced(k * p.x * cos_mu);
+        let mag = w * (-k * depth_z).exp();
+        let v = Complex::new(mag * cos, mag * sin);
         acc += v;
         acc_r[0] += v * p.x;
         acc_r[1] += v * p.y;

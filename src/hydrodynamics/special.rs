@@ -31,13 +31,16 @@ enum Region {
     Asymptotic,
 }
 
+// The tests on |z| compare squared moduli: `norm()` is a call to libm's correctly rounded
+// hypot, which was a fifth of a sea command's set-up (perf), and no test here needs the
+// protection against overflow it buys (|z| < 1e150).
 fn region(z: C) -> Region {
-    let r = z.norm();
-    if r >= ASYMPTOTIC_RADIUS {
+    let r2 = z.norm_sqr();
+    if r2 >= ASYMPTOTIC_RADIUS * ASYMPTOTIC_RADIUS {
         Region::Asymptotic
-    } else if r <= SERIES_RADIUS
+    } else if r2 <= SERIES_RADIUS * SERIES_RADIUS
         || (z.re < 0.0 && z.im.abs() <= -z.re)
-        || (z.re <= 0.0 && r <= SERIES_RADIUS_LEFT)
+        || (z.re <= 0.0 && r2 <= SERIES_RADIUS_LEFT * SERIES_RADIUS_LEFT)
     {
         Region::Series
     } else {
@@ -54,7 +57,7 @@ fn series_tail(z: C) -> C {
         term *= -z / nf; // (−z)^n / n!
         let add = term / nf;
         sum += add;
-        if add.norm() <= 1e-17 * sum.norm().max(1e-300) {
+        if add.norm_sqr() <= 1e-34 * sum.norm_sqr().max(1e-300) {
             break;
         }
     }
@@ -76,7 +79,7 @@ fn fraction_scaled(z: C) -> C {
         c = b + an / c;
         let del = c * d;
         h *= del;
-        if (del - 1.0).norm() < 1e-15 {
+        if (del - 1.0).norm_sqr() < 1e-30 {
             break;
         }
     }
@@ -87,17 +90,17 @@ fn fraction_scaled(z: C) -> C {
 fn asymptotic_scaled(z: C) -> C {
     let mut term = C::new(1.0, 0.0) / z;
     let mut sum = term;
-    let mut last = term.norm();
+    let mut last = term.norm_sqr();
     for n in 1..200 {
         let next = term * (-(n as f64)) / z;
-        let nn = next.norm();
+        let nn = next.norm_sqr();
         if nn >= last {
             break;
         }
         sum += next;
         term = next;
         last = nn;
-        if nn < 1e-17 * sum.norm() {
+        if nn < 1e-34 * sum.norm_sqr() {
             break;
         }
     }
@@ -107,7 +110,8 @@ fn asymptotic_scaled(z: C) -> C {
 /// Principal-branch logarithm with the negative real axis taken from above.
 fn ln_upper(z: C) -> C {
     let im = if z.im == 0.0 { 0.0 } else { z.im };
-    C::new(z.re, im).ln()
+    // ln|z| from |z|² (no hypot, see `region`): the arguments here have |z| ≥ 1e-150.
+    C::new(0.5 * z.norm_sqr().ln(), im.atan2(z.re))
 }
 
 /// E1(z), principal branch (upper side of the cut). Infinite at z = 0.
@@ -135,7 +139,7 @@ pub fn h_scaled(z: C) -> C {
 
 /// (F(z), H(z)) together, one evaluation of E1. F(0) is infinite, H(0) = −γ.
 pub fn f_and_h(z: C) -> (C, C) {
-    if z.norm() == 0.0 {
+    if z.re == 0.0 && z.im == 0.0 {
         return (C::new(f64::INFINITY, 0.0), C::new(-EULER_GAMMA, 0.0));
     }
     match region(z) {
@@ -157,7 +161,7 @@ pub fn f_and_h(z: C) -> (C, C) {
 
 /// e^z − 1 without cancellation for small |z|.
 fn exp_m1(z: C) -> C {
-    if z.norm() < 1e-3 {
+    if z.norm_sqr() < 1e-6 {
         z * (1.0 + z * (0.5 + z / 6.0))
     } else {
         z.exp() - 1.0
