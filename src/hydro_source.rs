@@ -14,6 +14,7 @@ use crate::hydrodynamics::{Coefficients, Stiffness, StripModel};
 use crate::ship::Ship;
 use crate::waves::RegularWave;
 use crate::{Error, Result};
+use nalgebra::Complex;
 
 /// The `hydrodynamics` choice of a scenario, parsed once. The scenario field stays a string
 /// (`"strip"`, `"none"`, or a path), the public contract; [`Hydrodynamics::parse`] reads it and
@@ -84,6 +85,32 @@ impl Source {
             Source::Strip(model) => model.coefficients(omega, speed, heading),
             Source::PanelCode(results, rho, g) => {
                 results.coefficients(omega, speed, heading, *rho, *g, 1.0)
+            }
+        }
+    }
+
+    /// The diffraction force per metre of wave amplitude at wave frequency `omega` (rad/s),
+    /// speed `speed` (m/s) and heading `heading` (rad): [surge (N/m), heave (N/m), pitch
+    /// (N·m/m)], those of [`Source::at`], without the rest strip theory would also compute.
+    pub fn diffraction(&self, omega: f64, speed: f64, heading: f64) -> Result<[Complex<f64>; 3]> {
+        match self {
+            Source::Strip(model) => model.diffraction(omega, speed, heading),
+            Source::PanelCode(..) => {
+                let c = self.at(omega, speed, heading)?;
+                Ok([c.f1_diff, c.f3_diff, c.f5_diff])
+            }
+        }
+    }
+
+    /// The zero-speed heave–pitch added mass and damping at wave frequency `omega` (rad/s),
+    /// row-major `[A33, A35, A53, A55]` and `[B33, B35, B53, B55]` (SI): those of
+    /// [`Source::at`] at zero speed, without the excitation strip theory would also compute.
+    pub fn zero_speed_radiation(&self, omega: f64) -> Result<([f64; 4], [f64; 4])> {
+        match self {
+            Source::Strip(model) => model.zero_speed_radiation(omega),
+            Source::PanelCode(..) => {
+                let c = self.at(omega, 0.0, std::f64::consts::PI)?;
+                Ok(([c.a33, c.a35, c.a53, c.a55], [c.b33, c.b35, c.b53, c.b55]))
             }
         }
     }

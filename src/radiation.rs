@@ -86,22 +86,17 @@ pub struct HeavePitchMemory {
 
 impl HeavePitchMemory {
     /// Fit the memory of `ship` from `source`, for a run at `speed` (m/s) whose constant
-    /// coefficients `constant` (at its encounter frequency, heading `heading` rad) are
-    /// those of `hydro_source::time_domain`.
-    pub fn new(
-        ship: &Ship,
-        source: &Source,
-        constant: &Coefficients,
-        speed: f64,
-        heading: f64,
-    ) -> Result<Self> {
+    /// coefficients `constant` (at its encounter frequency) are those of
+    /// `hydro_source::time_domain`. The fit is of zero-speed coefficients, which do not
+    /// depend on the heading.
+    pub fn new(ship: &Ship, source: &Source, constant: &Coefficients, speed: f64) -> Result<Self> {
         let omega = table_frequencies(ship, source)?;
         let mut added_mass = Vec::with_capacity(omega.len());
         let mut damping = Vec::with_capacity(omega.len());
         for &w in &omega {
-            let c = source.at(w, 0.0, heading)?;
-            added_mass.push(DMatrix::from_row_slice(2, 2, &[c.a33, c.a35, c.a53, c.a55]));
-            damping.push(DMatrix::from_row_slice(2, 2, &[c.b33, c.b35, c.b53, c.b55]));
+            let (a, b) = source.zero_speed_radiation(w)?;
+            added_mass.push(DMatrix::from_row_slice(2, 2, &a));
+            damping.push(DMatrix::from_row_slice(2, 2, &b));
         }
         let band = (omega[0], omega[omega.len() - 1]);
         let data = FrequencyData {
@@ -117,12 +112,12 @@ impl HeavePitchMemory {
             section.l.iter_mut().for_each(|l| *l /= s);
         }
         let speed_damping = if speed > 0.0 && constant.omega_e > 0.0 {
-            let z = source.at(constant.omega_e, 0.0, heading)?;
+            let (_, z) = source.zero_speed_radiation(constant.omega_e)?;
             [
-                constant.b33 - z.b33,
-                constant.b35 - z.b35,
-                constant.b53 - z.b53,
-                constant.b55 - z.b55,
+                constant.b33 - z[0],
+                constant.b35 - z[1],
+                constant.b53 - z[2],
+                constant.b55 - z[3],
             ]
         } else {
             [0.0; 4]

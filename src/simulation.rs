@@ -191,14 +191,20 @@ impl Case {
             coefficient_wave.as_ref(),
             speed,
         )?;
+        // The coefficient source of the sea's diffraction and the memory's table, built once
+        // for both (its sections and their solutions are shared).
+        let source = if inputs.sea.is_some() || inputs.radiation == Radiation::Memory {
+            crate::hydro_source::Source::new(&ship, &inputs.hydrodynamics)?
+        } else {
+            None
+        };
         let (wave, sea) = match (&inputs.sea, wave) {
             (Some(s), Some(w)) => {
                 let ramped = s.sea.clone().with_ramp(w.ramp_start, w.ramp_duration);
-                let source = crate::hydro_source::Source::new(&ship, &inputs.hydrodynamics)?;
                 let heading = s.sea.heading;
                 let at = source
                     .as_ref()
-                    .map(|src| move |w: f64| src.at(w, speed, heading));
+                    .map(|src| move |w: f64| src.diffraction(w, speed, heading));
                 let at_dyn = at.as_ref().map(|f| f as &dyn Fn(f64) -> Result<_>);
                 let (excitation, evaluated) =
                     crate::sea::excitation::SeaExcitation::new(ramped, at_dyn)?;
@@ -232,16 +238,14 @@ impl Case {
         let memory = match inputs.radiation {
             Radiation::Constant => None,
             Radiation::Memory => {
-                let source = crate::hydro_source::Source::new(&ship, &inputs.hydrodynamics)?
-                    .ok_or_else(|| {
+                let source = source.as_ref().ok_or_else(|| {
                         Error::field(
                             "radiation",
                             "\"memory\"",
                             "needs radiation coefficients: hydrodynamics strip or a panel-code path, not none",
                         )
                     })?;
-                let heading = coefficient_wave.map_or(PI, |w| w.heading);
-                let m = HeavePitchMemory::new(&ship, &source, &hydro, speed, heading)?;
+                let m = HeavePitchMemory::new(&ship, source, &hydro, speed)?;
                 notes.push(m.summary());
                 Some(std::sync::Arc::new(m))
             }

@@ -260,6 +260,53 @@ impl StripModel {
     /// Coefficients at wave frequency `omega` (rad/s), ship speed `speed` (m/s) and heading
     /// `heading` (rad; π head sea, 0 following sea), in the conventions of the module docs.
     pub fn coefficients(&self, omega: f64, speed: f64, heading: f64) -> Result<Coefficients> {
+        let p = self.excitation_parts(omega, speed, heading)?;
+        let (a11, b11) = self.surge_radiation(p.sigma);
+        let r = p.radiation;
+        let mut notes = p.notes;
+        if p.sigma_true < self.options.min_encounter_frequency {
+            notes.push(format!(
+                "encounter frequency {:.4} rad/s below {:.3}: coefficients of {:.3} rad/s used",
+                p.sigma_true,
+                self.options.min_encounter_frequency,
+                self.options.min_encounter_frequency
+            ));
+        }
+        Ok(Coefficients {
+            omega,
+            omega_e: p.sigma_true,
+            a11,
+            a33: r.a33,
+            a35: r.a35,
+            a53: r.a53,
+            a55: r.a55,
+            b11,
+            b33: r.b33,
+            b35: r.b35,
+            b53: r.b53,
+            b55: r.b55,
+            f1_fk: p.fk[0],
+            f3_fk: p.fk[1],
+            f5_fk: p.fk[2],
+            f1_diff: p.diffraction[0],
+            f3_diff: p.diffraction[1],
+            f5_diff: p.diffraction[2],
+            method: self.method(&notes),
+        })
+    }
+
+    /// The diffraction force per metre of wave amplitude at wave frequency `omega` (rad/s),
+    /// speed `speed` (m/s) and heading `heading` (rad): [surge (N/m), heave (N/m), pitch
+    /// (N·m/m)], those of [`StripModel::coefficients`] bit for bit, without the surge damping's
+    /// Haskind integral (a second Froude–Krylov integral over the hull mesh, at the encounter
+    /// wave number, the dearest part of a frequency there). What an irregular sea's
+    /// components need (`sea::excitation`), at 40 frequencies.
+    pub fn diffraction(&self, omega: f64, speed: f64, heading: f64) -> Result<[C; 3]> {
+        Ok(self.excitation_parts(omega, speed, heading)?.diffraction)
+    }
+
+    /// Everything of [`StripModel::coefficients`] but the surge radiation pair.
+    fn excitation_parts(&self, omega: f64, speed: f64, heading: f64) -> Result<ExcitationParts> {
         if !(omega.is_finite() && omega > 0.0) {
             return Err(Error::field(
                 "omega",
@@ -318,34 +365,38 @@ impl StripModel {
             f5_diff = f5_diff.conj();
         }
         let fk = froude_krylov(&self.body, &self.pose, rho, g, k, cmu);
-        let (a11, b11, f1_diff) = self.surge(fk[0], sigma);
-        if sigma_true < self.options.min_encounter_frequency {
-            notes.push(format!(
-                "encounter frequency {sigma_true:.4} rad/s below {:.3}: coefficients of {:.3} rad/s used",
-                self.options.min_encounter_frequency, self.options.min_encounter_frequency
+        Ok(ExcitationParts {
+            sigma,
+            sigma_true,
+            radiation: r,
+            fk,
+            // A11/ρ∇ as written in `surge_radiation` (k1 ρ∇/ρ∇, not k1: the same bits).
+            diffraction: [
+                fk[0] * (self.k1 * (rho * self.volume) / (rho * self.volume)),
+                f3_diff,
+                f5_diff,
+            ],
+            notes,
+        })
+    }
+
+    /// The zero-speed heave–pitch added mass and damping at wave frequency `omega` (rad/s),
+    /// without the excitation: what the radiation-memory fit's table needs. They are those of
+    /// [`StripModel::coefficients`] at zero speed (any heading), bit for bit, without its
+    /// Froude–Krylov integral over the hull mesh (the dearest part of a frequency there).
+    /// Row-major `[A33, A35, A53, A55]` (kg, kg m, kg m, kg m²) and the same for B (per s).
+    pub fn zero_speed_radiation(&self, omega: f64) -> Result<([f64; 4], [f64; 4])> {
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(Error::field(
+                "omega",
+                omega,
+                "wave frequency must be > 0 rad/s",
             ));
         }
-        Ok(Coefficients {
-            omega,
-            omega_e: sigma_true,
-            a11,
-            a33: r.a33,
-            a35: r.a35,
-            a53: r.a53,
-            a55: r.a55,
-            b11,
-            b33: r.b33,
-            b35: r.b35,
-            b53: r.b53,
-            b55: r.b55,
-            f1_fk: fk[0],
-            f3_fk: fk[1],
-            f5_fk: fk[2],
-            f1_diff,
-            f3_diff,
-            f5_diff,
-            method: self.method(&notes),
-        })
+        let sigma = omega.max(self.options.min_encounter_frequency);
+        let sols = self.sectional(sigma)?;
+        let m = self.strip_sums(&sols, omega * omega / self.g, 1.0);
+        Ok(([m.a0, -m.ax, -m.ax, m.axx], [m.b0, -m.bx, -m.bx, m.bxx]))
     }
 
     /// The strip integrals over the sections of the sectional solutions `sols` at wave
@@ -373,18 +424,18 @@ impl StripModel {
         m
     }
 
-    /// Surge: A11 from Lamb's k1, B11 by Haskind–Newman at the encounter frequency `sigma`
-    /// (rad/s, head-sea excitation at K = σ²/g), the diffraction force from the Froude–Krylov
-    /// one `fk1` (N/m) in the long-wave estimate (A11/ρ∇)·FK: (A11 kg, B11 N·s/m, f1 N/m).
-    fn surge(&self, fk1: C, sigma: f64) -> (f64, f64, C) {
+    /// Surge radiation: A11 from Lamb's k1, B11 by Haskind–Newman at the encounter frequency
+    /// `sigma` (rad/s, head-sea excitation at K = σ²/g): (A11 kg, B11 N·s/m). The surge
+    /// diffraction force (in `excitation_parts`) is the Froude–Krylov one in the long-wave
+    /// estimate (A11/ρ∇)·FK.
+    fn surge_radiation(&self, sigma: f64) -> (f64, f64) {
         let (rho, g) = (self.rho, self.g);
         let rho_v = rho * self.volume;
         let a11 = self.k1 * rho_v;
-        let f1_diff = fk1 * (a11 / rho_v);
         let kk = sigma * sigma / g;
         let x1 = froude_krylov(&self.body, &self.pose, rho, g, kk, -1.0)[0] * (1.0 + a11 / rho_v);
         let b11 = kk * sigma * x1.norm_sqr() / (4.0 * rho * g * g);
-        (a11, b11, f1_diff)
+        (a11, b11)
     }
 
     /// How the coefficients were obtained, with the `notes` of this frequency.
@@ -422,6 +473,18 @@ struct StripSums {
     bxx: f64,
     d3: C,
     d3x: C,
+}
+
+/// What [`StripModel::excitation_parts`] returns: the encounter frequency used (rad/s) and the
+/// true one, the heave–pitch radiation, the Froude–Krylov and diffraction forces per metre of
+/// amplitude (surge, heave, pitch), and the notes of the frequency.
+struct ExcitationParts {
+    sigma: f64,
+    sigma_true: f64,
+    radiation: HeavePitch,
+    fk: [C; 3],
+    diffraction: [C; 3],
+    notes: Vec<String>,
 }
 
 /// The heave–pitch added masses and damping of STF.

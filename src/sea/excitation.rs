@@ -13,10 +13,9 @@
 //! evaluated at [`GRID_FREQUENCIES`] frequencies evenly spread over the band and
 //! interpolated linearly (real and imaginary parts), because a strip-theory evaluation costs
 //! about 0.1 s (26 section solves) and 200 of them would dominate a run's set-up.
-//! Depends on: `sea::irregular`, `hydrodynamics` (the coefficient type), `error`.
+//! Depends on: `sea::irregular`, `error`, nalgebra (complex numbers).
 
 use super::irregular::{IrregularSea, SeaInstant};
-use crate::hydrodynamics::Coefficients;
 use crate::Result;
 use nalgebra::Complex;
 
@@ -38,12 +37,13 @@ pub struct SeaExcitation {
 
 impl SeaExcitation {
     /// The sea `sea` (ramp included) with the diffraction forces from `at(ω)` (the source's
-    /// coefficients at wave frequency ω rad/s, the case's speed and heading; `None`: no
-    /// diffraction, `hydrodynamics: none`). Returns the excitation and how many
+    /// diffraction force per metre of amplitude at wave frequency ω rad/s, the case's speed
+    /// and heading: surge N/m, heave N/m, pitch N·m/m, `hydro_source::Source::diffraction`;
+    /// `None`: no diffraction, `hydrodynamics: none`). Returns the excitation and how many
     /// frequencies the source was evaluated at.
     pub fn new(
         sea: IrregularSea,
-        at: Option<&dyn Fn(f64) -> Result<Coefficients>>,
+        at: Option<&dyn Fn(f64) -> Result<[Complex<f64>; 3]>>,
     ) -> Result<(SeaExcitation, usize)> {
         let n = sea.components.components.len();
         let omegas: Vec<f64> = sea.components.components.iter().map(|c| c.omega).collect();
@@ -59,10 +59,9 @@ impl SeaExcitation {
                     d[k][j] = (f.re, f.im);
                 }
             };
-            let forces = |c: &Coefficients| [c.f1_diff, c.f3_diff, c.f5_diff];
             if n <= EXACT_COMPONENTS {
                 for (j, &w) in omegas.iter().enumerate() {
-                    put(&mut diffraction, j, forces(&at(w)?));
+                    put(&mut diffraction, j, at(w)?);
                 }
                 evaluated = n;
             } else {
@@ -72,10 +71,7 @@ impl SeaExcitation {
                 let grid: Vec<f64> = (0..m)
                     .map(|i| lo + (hi - lo) * i as f64 / (m - 1) as f64)
                     .collect();
-                let values = grid
-                    .iter()
-                    .map(|&w| at(w).map(|c| forces(&c)))
-                    .collect::<Result<Vec<_>>>()?;
+                let values = grid.iter().map(|&w| at(w)).collect::<Result<Vec<_>>>()?;
                 evaluated = m;
                 for (j, &w) in omegas.iter().enumerate() {
                     let s = ((w - lo) / (hi - lo) * (m - 1) as f64).clamp(0.0, (m - 1) as f64);
