@@ -185,12 +185,17 @@ fn weather_in_time_domain(
     };
     let mut still = gust.clone();
     still.wave = None;
+    still.sea_state = None;
     let (still_water, balance) = run(&still)?;
     let mut notes = vec![
         "the Code's scenario: the ship under the steady wind lw1 rolled to windward to φ0 − φ1 and released at rest there under the gust lw2; the time domain adds what the Code leaves out (heave and pitch coupling, the roll damping, and in the wave the changing waterplane)".to_string(),
     ];
     let wave = match &scenario.wave {
         Some(_) => Some(run(&gust)?.0),
+        None if scenario.sea_state.is_some() => {
+            notes.push("the scenario's sea state is not used here: the gust runs in still water and in a regular wave (give wave); in an irregular sea the probability command gives the distribution of the dynamic angle".into());
+            None
+        }
         None => {
             notes.push("no wave in the scenario: give wave to run the gust in a regular head or following wave".into());
             None
@@ -384,7 +389,7 @@ pub fn sweep_at_in(
         crest_sweep::check_position("crest_position", c)?;
     }
     let inputs = crate::resolve::resolve(scenario, read)?;
-    inputs.refuse_sea("sweep")?;
+    crate::command_seas::check("sweep", "sweep", &inputs)?;
     let work = Work::Sweep {
         positions: positions.len(),
         full,
@@ -445,7 +450,7 @@ pub fn gm_wave_with(
         positions: positions.len(),
     };
     crate::budget::estimate("gm-wave", &inputs, work)?.check()?;
-    let wave = inputs.require_wave("gm-wave")?;
+    let wave = inputs.require_wave("gm-wave", "gm-wave")?;
     gm_wave::gm_in_wave_with(&inputs.ship, wave, &positions, pressure)
 }
 
@@ -589,7 +594,7 @@ pub fn mathieu_with(
     read: HullReader,
 ) -> Result<MathieuOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
-    let wave = inputs.require_wave("the Mathieu chart")?;
+    let wave = inputs.require_wave("mathieu", "the Mathieu chart")?;
     let ship = &inputs.ship;
     let positions = GmWaveRequest::default().positions()?;
     let work = Work::GmWave {
@@ -688,7 +693,7 @@ pub fn gz_wave_with(
     crate::budget::estimate("gz-wave", &inputs, work)?.check()?;
     gm_wave::gz_in_wave_with(
         &inputs.ship,
-        inputs.require_wave("gz-wave")?,
+        inputs.require_wave("gz-wave", "gz-wave")?,
         inputs.moment.crest_position,
         (
             request.heel_max_deg.to_radians(),
@@ -872,7 +877,7 @@ pub fn probability(
     use crate::analysis::dynamic_probability as dp;
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
-    require_sea(&inputs, "probability")?;
+    crate::command_seas::check("probability", "probability", &inputs)?;
     crate::budget::estimate("probability", &inputs, probability_work(request))?.check()?;
     let case = case_of(scenario, &inputs, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
@@ -1082,7 +1087,7 @@ pub fn roll_stats(
     use crate::analysis::dynamic_probability as dp;
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
-    require_sea(&inputs, "roll-stats")?;
+    crate::command_seas::check("roll-stats", "roll-stats", &inputs)?;
     // No moment: the lever is zero whatever the scenario says.
     let mut quiet = inputs.clone();
     quiet.moment.lever = Some(crate::hydrostatics::LeverSpec::Lever(0.0));
@@ -1119,18 +1124,6 @@ pub fn roll_stats(
         stats: r.stats.into(),
         notes: case.notes.clone(),
     })
-}
-
-/// An error unless the scenario gives an irregular sea (`what` names the command).
-fn require_sea(inputs: &Inputs, what: &str) -> Result<()> {
-    match inputs.sea {
-        Some(_) => Ok(()),
-        None => Err(Error::field(
-            "sea_state",
-            "null",
-            format!("{what} needs an irregular sea: give sea_state (spectrum, hs_m, tp_s, seed)"),
-        )),
-    }
 }
 
 /// The summary of the scenario's sea (`inputs.sea` is known to be there).

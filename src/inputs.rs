@@ -103,9 +103,11 @@ pub struct Inputs {
 }
 
 impl Inputs {
-    /// The wave, or an error for a command that needs one (`what` names it in the message).
-    pub fn require_wave(&self, what: &str) -> Result<&RegularWave> {
-        self.refuse_sea(what)?;
+    /// The wave of a command that runs in a regular wave only (`command` as named in
+    /// [`crate::command_seas::COMMAND_SEAS`], `what` names it in the message), or the
+    /// error [`crate::command_seas::check`] gives.
+    pub fn require_wave(&self, command: &str, what: &str) -> Result<&RegularWave> {
+        crate::command_seas::check(command, what, self)?;
         self.wave.as_ref().ok_or_else(|| {
             Error::field(
                 "wave",
@@ -113,19 +115,6 @@ impl Inputs {
                 format!("{what} needs a wave: give wave.omega_rad_s and its height or steepness"),
             )
         })
-    }
-
-    /// An error for a command that runs in a regular wave or still water only, when the
-    /// scenario gives a `sea_state` (`what` names the command).
-    pub fn refuse_sea(&self, what: &str) -> Result<()> {
-        match self.sea {
-            Some(_) => Err(Error::field(
-                "sea_state",
-                "{…}",
-                format!("{what} runs in a regular wave or still water; in an irregular sea use simulate, probability or roll-stats"),
-            )),
-            None => Ok(()),
-        }
     }
 
     /// The lever specification, or an error when the scenario gives neither a lever nor a

@@ -26,6 +26,7 @@ pub mod api;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod batch;
 pub mod budget;
+pub mod command_seas;
 pub mod criteria;
 pub mod dynamics;
 pub mod error;

@@ -355,6 +355,14 @@ pub fn option_defaults() -> Result<JsValue, JsValue> {
     })
 }
 
+/// `commandSeas()`: which seas each command runs in, `[{command, still_water, regular_wave,
+/// sea_state}]` (`command_seas::COMMAND_SEAS`, the table the commands' own checks read): the
+/// page disables a button whose command would refuse the sea chosen.
+#[wasm_bindgen(js_name = commandSeas)]
+pub fn command_seas() -> Result<JsValue, JsValue> {
+    to_js(&crate::command_seas::COMMAND_SEAS)
+}
+
 /// `crestPositions(options)`: the crest positions (x/Lpp) a sweep with options `{from, to,
 /// step}` runs (default 0:1:0.05), checked as the sweep checks them.
 #[wasm_bindgen(js_name = crestPositions)]

@@ -396,3 +396,70 @@ fn the_budget_prices_an_irregular_sea_by_its_components_and_the_strip_panels() {
         a.seconds, b.seconds
     );
 }
+
+/// The table of the seas each command runs in (`commandSeas()` of the page) is what the
+/// commands do: every command the table says refuses a sea refuses it, naming the field the
+/// page's messages read (`sea_state` or `wave`), and the statics run in every sea.
+#[test]
+fn every_command_refuses_exactly_the_seas_its_table_entry_refuses() {
+    use heelwave::command_seas::{of, COMMAND_SEAS};
+    let seas = [
+        ("still water", "{}"),
+        ("a regular wave", r#"{"wave":{"omega_rad_s":0.6283}}"#),
+        ("a sea state", SEA),
+    ];
+    let run = |command: &str, s: &Scenario| -> Option<Result<(), String>> {
+        let done = |r: heelwave::Result<()>| Some(r.map_err(|e| e.to_string()));
+        match command {
+            "hydrostatics" => done(api::hydrostatics(s, None).map(drop)),
+            "gz" => done(api::gz(s, &Default::default(), None).map(drop)),
+            "heeling" => done(api::heeling(s, None).map(drop)),
+            "criteria" => done(api::criteria(s, false, None).map(drop)),
+            "sweep" => done(api::sweep(s, &Default::default(), None, &mut |_, _| {}).map(drop)),
+            "sweep-positions" => {
+                done(api::sweep_at(s, &[0.5], false, None, &mut |_, _| {}).map(drop))
+            }
+            "gm-wave" => done(api::gm_wave(s, &Default::default(), None).map(drop)),
+            "gz-wave" => done(api::gz_wave(s, &api::GzRequest::IN_WAVE, None).map(drop)),
+            "mathieu" => done(api::mathieu(s, None).map(drop)),
+            "probability" => {
+                done(api::probability(s, &Default::default(), None, &mut |_, _| {}).map(drop))
+            }
+            "roll-stats" => {
+                done(api::roll_stats(s, &Default::default(), None, &mut |_, _| {}).map(drop))
+            }
+            // Time-domain or frequency scans: they run in every sea (their table entries say
+            // so, and tests/sea.rs, tests/rao.rs run them); not rerun here.
+            _ => None,
+        }
+    };
+    let mut refusals = 0;
+    for c in COMMAND_SEAS {
+        for (k, (name, json)) in seas.iter().enumerate() {
+            let runs = [c.still_water, c.regular_wave, c.sea_state][k];
+            let statics = ["hydrostatics", "gz", "heeling", "criteria"].contains(&c.command);
+            if runs && !statics {
+                continue; // a run: not repeated here
+            }
+            let Some(r) = run(c.command, &scenario(json)) else {
+                continue;
+            };
+            if runs {
+                assert!(r.is_ok(), "{} in {name}: {r:?}", c.command);
+            } else {
+                let e = r.expect_err(&format!("{} ran in {name}", c.command));
+                let field = if k == 0 && c.regular_wave {
+                    "`wave`"
+                } else {
+                    "`sea_state`"
+                };
+                assert!(e.contains(field), "{} in {name}: {e}", c.command);
+                refusals += 1;
+            }
+        }
+    }
+    // sweep, sweep-positions, gm-wave, gz-wave, mathieu in a sea state; gm-wave, gz-wave,
+    // mathieu in still water; probability and roll-stats in still water and a regular wave.
+    assert_eq!(refusals, 5 + 3 + 4);
+    assert!(of("mathieu").is_some_and(|c| c.regular_wave && !c.still_water && !c.sea_state));
+}

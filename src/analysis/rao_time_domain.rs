@@ -57,6 +57,8 @@ pub fn time_domain_raos(
             heading,
             g,
         ));
+        // The RAO is of the regular wave alone, whatever sea the scenario gives.
+        at.sea = None;
         at.moment.lever = Some(LeverSpec::Lever(0.0));
         at.duration = RUN_PERIODS * 2.0 * PI / we;
         let case = Case::new(&at)?;
