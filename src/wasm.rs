@@ -850,3 +850,13 @@ pub fn draw_convergence(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Resu
     crate::plot::sea_charts::draw_convergence(&canvas_area(canvas_id)?, &v, &chart_style(scale))
         .map_err(js_error)
 }
+
+/// `drawRollMaxima(canvasId, rollStats, scale)`: the roll maxima of a `rollStats()` result
+/// as P(maximum > x) on a log scale, with the fitted Rayleigh and Weibull curves and the
+/// largest roll in an hour of each.
+#[wasm_bindgen(js_name = drawRollMaxima)]
+pub fn draw_roll_maxima(canvas_id: &str, r: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::outputs::RollStatsOut = chart_input(r, "roll statistics")?;
+    crate::plot::sea_charts::draw_roll_maxima(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}

@@ -284,3 +284,170 @@ fn same_within_round_off(a: &serde_json::Value, b: &serde_json::Value, at: &str)
         _ => assert_eq!(a, b, "{at}"),
     }
 }
+
+/// Roll statistics made up for the chart: 200 maxima at the quantiles of a Rayleigh of
+/// σ = 3°, fits near it (not equal, so that the curves differ), 600 maxima in an hour.
+fn roll_stats_out() -> heelwave::outputs::RollStatsOut {
+    let n = 200;
+    let sigma = 3.0_f64;
+    let maxima_deg = (0..n)
+        .rev()
+        .map(|i| sigma * (-2.0 * (1.0 - (i as f64 + 0.5) / n as f64).ln()).sqrt())
+        .collect();
+    let fit = |shape, scale_deg, largest_in_an_hour_deg| heelwave::outputs::MaximaFitOut {
+        shape,
+        scale_deg,
+        largest_in_an_hour_deg,
+    };
+    heelwave::outputs::RollStatsOut {
+        maxima_deg,
+        rayleigh: fit(2.0, 4.3, 10.9),
+        weibull: fit(1.8, 4.1, 12.2),
+        maxima_per_hour: 600.0,
+        ..Default::default()
+    }
+}
+
+/// The points of every `<polyline>` of the stroke colour `colour` (`#RRGGBB`) and 2 px wide
+/// (the curves; the markers' lines are thinner or thicker).
+fn polylines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter(|p| {
+            p[..p.find("/>").unwrap_or(p.len())]
+                .contains(&format!("stroke=\"{colour}\" stroke-width=\"2\""))
+        })
+        .map(|p| {
+            let pts = p
+                .split("points=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            pts.split_whitespace()
+                .map(|xy| {
+                    let (x, y) = xy.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The roll-maxima chart draws the fits' own formulas: Rayleigh exp(−x²/(2σ²)) with
+/// σ = λ/√2 and Weibull exp(−(x/λ)^k), computed here, at the curves' points and at every
+/// pixel of the drawn lines; the observed maxima at i/(n + 1); the largest roll in an hour of
+/// each fit on its curve.
+#[test]
+fn roll_maxima_chart_draws_the_fitted_rayleigh_and_weibull_exceedance() {
+    use heelwave::plot::sea_charts::{draw_roll_maxima_mapped, roll_maxima_curves};
+    let r = roll_stats_out();
+    let sigma = r.rayleigh.scale_deg / 2f64.sqrt();
+    let rayleigh = |x: f64| (-x * x / (2.0 * sigma * sigma)).exp();
+    let (k, lambda) = (r.weibull.shape, r.weibull.scale_deg);
+    let weibull = |x: f64| (-(x / lambda).powf(k)).exp();
+
+    let c = roll_maxima_curves(&r);
+    // The axis: to 1.1 × the largest of the maxima and the hour's largest; the floor a decade
+    // below 1/600 (the hour's level, lower than 1/201).
+    assert!((c.x_range.1 - 1.1 * 12.2).abs() < 1e-12, "{:?}", c.x_range);
+    assert_eq!(c.floor, 1e-4);
+    let mut sorted = r.maxima_deg.clone();
+    sorted.sort_by(f64::total_cmp);
+    assert_eq!(c.observed.len(), 200);
+    for (i, (&(x, p), m)) in c.observed.iter().zip(&sorted).enumerate() {
+        assert_eq!(x, *m);
+        assert!((p - (1.0 - (i + 1) as f64 / 201.0)).abs() < 1e-15);
+    }
+    for (curve, f, name) in [
+        (&c.rayleigh, &rayleigh as &dyn Fn(f64) -> f64, "Rayleigh"),
+        (&c.weibull, &weibull, "Weibull"),
+    ] {
+        assert!(curve.len() > 100, "{name}: {} points", curve.len());
+        assert_eq!(curve[0], (0.0, 1.0), "{name}");
+        for &(x, p) in curve {
+            assert!(
+                (p - f(x)).abs() <= 1e-12 * p.max(1e-300),
+                "{name} at {x}: {p} vs {}",
+                f(x)
+            );
+            assert!(
+                p >= c.floor * (1.0 - 1e-9),
+                "{name}: below the floor at {x}"
+            );
+        }
+    }
+    // Weibull at 12.2° is exp(−(12.2/4.1)^1.8) ≈ 2.5e-4, above the floor: that curve runs to
+    // the axis end; the Rayleigh meets the floor at σ√(2 ln 10⁴) = 13.05°, beyond it.
+    assert!((c.weibull.last().unwrap().0 - c.x_range.1).abs() < 1e-9);
+    let (xh, ph) = c.hour_weibull.unwrap();
+    assert_eq!(xh, 12.2);
+    assert!((ph - weibull(12.2)).abs() < 1e-15);
+    let (xr, pr) = c.hour_rayleigh.unwrap();
+    assert!(xr == 10.9 && (pr - rayleigh(10.9)).abs() < 1e-15);
+    assert_eq!(c.one_in_an_hour, Some(1.0 / 600.0));
+
+    // The pixels drawn: every vertex of the Weibull line and of the Rayleigh dashes lies on
+    // its formula within a pixel and a half (the SVG's coordinates are whole pixels).
+    let mut axes = None;
+    let s = svg("roll_maxima", |a| {
+        axes = Some(draw_roll_maxima_mapped(a, &r, &Style::default()).unwrap());
+    });
+    let axes = axes.unwrap();
+    assert_has(
+        &s,
+        &[
+            "Roll maxima: probability of exceeding an amplitude",
+            "roll amplitude x (deg)",
+            "P(maximum &gt; x)",
+            "observed maxima (200, both sides)",
+            "Weibull fit: k 1.80, λ 4.10°",
+            "Rayleigh fit: σ 3.04°",
+            "largest roll in an hour (Weibull): 12.2°",
+            "largest roll in an hour (Rayleigh): 10.9°",
+            "N = 600 maxima in an hour",
+        ],
+    );
+    let on_curve = |f: &dyn Fn(f64) -> f64, (px, py): (f64, f64)| {
+        // The curve falls to the right: between its pixels 1.5 px either side, ±1.5 px.
+        let (a, b) = (
+            axes.py_of(f(axes.x_at(px - 1.5))),
+            axes.py_of(f(axes.x_at(px + 1.5))),
+        );
+        py >= a.min(b) - 1.5 && py <= a.max(b) + 1.5
+    };
+    let weibull_px: Vec<_> = polylines(&s, "#009E73").concat();
+    let rayleigh_px: Vec<_> = polylines(&s, "#D55E00").concat();
+    assert!(
+        weibull_px.len() > 100 && rayleigh_px.len() > 40,
+        "{} {}",
+        weibull_px.len(),
+        rayleigh_px.len()
+    );
+    let legend_y = axes.corner0.1 .1 as f64 + 2.0; // the legend's samples are below the axis
+    for (pts, f, name) in [
+        (&weibull_px, &weibull as &dyn Fn(f64) -> f64, "Weibull"),
+        (&rayleigh_px, &rayleigh, "Rayleigh"),
+    ] {
+        let inside: Vec<_> = pts.iter().filter(|p| p.1 <= legend_y).collect();
+        assert!(inside.len() > 40, "{name}");
+        for &&p in &inside {
+            assert!(
+                on_curve(f, p),
+                "{name}: pixel {p:?} is off exp(…) (x = {:.3}°)",
+                axes.x_at(p.0)
+            );
+        }
+        // …and not on the other fit's curve everywhere (the two differ by pixels here).
+        let g: &dyn Fn(f64) -> f64 = if name == "Weibull" {
+            &rayleigh
+        } else {
+            &weibull
+        };
+        assert!(
+            inside.iter().any(|&&p| !on_curve(g, p)),
+            "{name} is also the other fit"
+        );
+    }
+}

@@ -3,14 +3,18 @@
 //! histogram of the dynamic angle with the thresholds marked (`draw_angle_histogram`), the
 //! exceedance curve P(angle > x) on a log scale with its confidence band and each
 //! threshold's estimate and interval (`draw_exceedance`), and how the estimates converge
-//! with the number of samples (`draw_convergence`).
-//! Depends on: plotters, `outputs` (the `simulate()` and `probability()` results),
+//! with the number of samples (`draw_convergence`); and of a `roll-stats` result: the roll
+//! maxima's exceedance with the fitted Rayleigh and Weibull curves and the largest roll in
+//! an hour (`draw_roll_maxima`, its curves in data coordinates from `roll_maxima_curves`).
+//! Depends on: plotters, `outputs` (the `simulate()`, `probability()` and `rollStats()`
+//! results), `sea::statistics` (the plotting position and the Weibull exceedance),
 //! `plot::style`, `plot::roll` (the two-axis time chart).
 
 use super::roll::{draw_two_axes, Axis};
 use super::style::{fit_caption, tick_format, with_legend, Entry, Frame, Mark, Style};
 use super::{err, PlotResult, PALETTE};
-use crate::outputs::{ProbabilityOut, SimulationOut};
+use crate::outputs::{MaximaFitOut, ProbabilityOut, RollStatsOut, SimulationOut};
+use crate::sea::statistics::{Empirical, Weibull};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -524,4 +528,279 @@ pub fn draw_convergence<DB: DrawingBackend>(
         }
         Ok(())
     })
+}
+
+/// Samples of each fitted curve over the chart's amplitude range.
+const FIT_POINTS: usize = 241;
+
+/// The roll-maxima chart in its data coordinates (amplitude deg, probability).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RollMaximaCurves {
+    /// The observed maxima at Weibull's plotting position: (x_(i), 1 − i/(n + 1)).
+    pub observed: Vec<(f64, f64)>,
+    /// The fitted Rayleigh exceedance exp(−x²/(2σ²)), σ = λ/√2, down to the axis floor.
+    pub rayleigh: Vec<(f64, f64)>,
+    /// The fitted Weibull exceedance exp(−(x/λ)^k), down to the axis floor.
+    pub weibull: Vec<(f64, f64)>,
+    /// The most probable largest roll in an hour of each fit, on its curve: (x, P(x)),
+    /// Rayleigh then Weibull (absent when not finite).
+    pub hour_rayleigh: Option<(f64, f64)>,
+    /// See `hour_rayleigh`.
+    pub hour_weibull: Option<(f64, f64)>,
+    /// 1/N, N the maxima in an hour (absent when not finite).
+    pub one_in_an_hour: Option<f64>,
+    /// The amplitude axis (deg).
+    pub x_range: (f64, f64),
+    /// The lowest probability of the log axis.
+    pub floor: f64,
+}
+
+/// The Weibull of a fit as the output gives it (scale in deg, so amplitudes in deg).
+fn fit_of(f: &MaximaFitOut) -> Option<Weibull> {
+    (f.shape.is_finite() && f.shape > 0.0 && f.scale_deg.is_finite() && f.scale_deg > 0.0)
+        .then_some(Weibull {
+            shape: f.shape,
+            scale: f.scale_deg,
+        })
+}
+
+/// A decade at or below `p` with a little room: the floor of a log probability axis.
+fn decade_below(p: f64) -> f64 {
+    10f64.powf((p.log10() - 0.3).floor())
+}
+
+/// The curves of [`draw_roll_maxima`]: the observed maxima, each fit's exceedance sampled
+/// from 0 to the axis end (stopped where it falls below the floor, its last point on it),
+/// and the largest roll in an hour on each fit's curve.
+pub fn roll_maxima_curves(r: &RollStatsOut) -> RollMaximaCurves {
+    let observed = Empirical::new(&r.maxima_deg)
+        .map(|e| e.exceedance_curve())
+        .unwrap_or_default();
+    let n = observed.len();
+    let per_hour = r.maxima_per_hour;
+    let one_in_an_hour = (per_hour.is_finite() && per_hour >= 1.0).then(|| 1.0 / per_hour);
+    let floor = decade_below((1.0 / (n as f64 + 1.0)).min(one_in_an_hour.unwrap_or(1.0)));
+    let (ray, wei) = (fit_of(&r.rayleigh), fit_of(&r.weibull));
+    let hour = |f: &MaximaFitOut, w: Option<Weibull>| {
+        w.filter(|_| f.largest_in_an_hour_deg.is_finite() && f.largest_in_an_hour_deg > 0.0)
+            .map(|w| {
+                (
+                    f.largest_in_an_hour_deg,
+                    w.exceedance(f.largest_in_an_hour_deg),
+                )
+            })
+    };
+    let (hour_rayleigh, hour_weibull) = (hour(&r.rayleigh, ray), hour(&r.weibull, wei));
+    let top = observed
+        .iter()
+        .map(|p| p.0)
+        .chain(hour_rayleigh.map(|h| h.0))
+        .chain(hour_weibull.map(|h| h.0))
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    let x1 = if top > 0.0 { 1.1 * top } else { 1.0 };
+    let curve = |w: Option<Weibull>| -> Vec<(f64, f64)> {
+        let Some(w) = w else { return Vec::new() };
+        let mut pts = Vec::with_capacity(FIT_POINTS);
+        for i in 0..FIT_POINTS {
+            let x = x1 * i as f64 / (FIT_POINTS - 1) as f64;
+            let p = w.exceedance(x);
+            if p < floor {
+                // The last point where the curve meets the floor.
+                pts.push((w.quantile(1.0 - floor), floor));
+                break;
+            }
+            pts.push((x, p));
+        }
+        pts
+    };
+    RollMaximaCurves {
+        rayleigh: curve(ray),
+        weibull: curve(wei),
+        observed,
+        hour_rayleigh,
+        hour_weibull,
+        one_in_an_hour,
+        x_range: (0.0, x1),
+        floor,
+    }
+}
+
+/// The roll maxima of a `rollStats()` result as the probability of exceeding an amplitude
+/// (log scale): the observed maxima at their plotting position, the fitted Rayleigh (dashed)
+/// and Weibull curves, the most probable largest roll in an hour of each fit marked on its
+/// curve, and the level 1/N of one maximum in an hour's N.
+pub fn draw_roll_maxima<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    r: &RollStatsOut,
+    style: &Style,
+) -> PlotResult {
+    draw_roll_maxima_mapped(area, r, style).map(drop)
+}
+
+/// The axes of the roll-maxima chart as drawn, from two corners of its plotting area:
+/// backend pixels from the amplitude (deg) and from the log probability.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RollMaximaAxes {
+    /// (x, log10 P) at one corner, and its pixel.
+    pub corner0: ((f64, f64), (i32, i32)),
+    /// The opposite corner, and its pixel.
+    pub corner1: ((f64, f64), (i32, i32)),
+}
+
+impl RollMaximaAxes {
+    /// The amplitude (deg) at the horizontal pixel `px`.
+    pub fn x_at(&self, px: f64) -> f64 {
+        let ((x0, _), (p0, _)) = self.corner0;
+        let ((x1, _), (p1, _)) = self.corner1;
+        x0 + (px - p0 as f64) * (x1 - x0) / (p1 - p0) as f64
+    }
+
+    /// The vertical pixel of the probability `p`.
+    pub fn py_of(&self, p: f64) -> f64 {
+        let ((_, l0), (_, q0)) = self.corner0;
+        let ((_, l1), (_, q1)) = self.corner1;
+        q0 as f64 + (p.log10() - l0) * (q1 - q0) as f64 / (l1 - l0)
+    }
+}
+
+/// [`draw_roll_maxima`], returning the chart's axes (to check the pixels drawn against the
+/// fits' formulas).
+pub fn draw_roll_maxima_mapped<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    r: &RollStatsOut,
+    style: &Style,
+) -> Result<RollMaximaAxes, String> {
+    let c = roll_maxima_curves(r);
+    let (ray_c, wei_c, obs_c) = (PALETTE[1], PALETTE[2], PALETTE[0]);
+    let n = c.observed.len();
+    let mut entries: Vec<Entry> = vec![(
+        Mark::Dot(obs_c),
+        format!("observed maxima ({n}, both sides), at i/(n + 1)"),
+    )];
+    if !c.weibull.is_empty() {
+        entries.push((
+            Mark::Line(wei_c, 2.0),
+            format!(
+                "Weibull fit: k {:.2}, λ {:.2}°",
+                r.weibull.shape, r.weibull.scale_deg
+            ),
+        ));
+    }
+    if !c.rayleigh.is_empty() {
+        entries.push((
+            Mark::Dashed(ray_c, 2.0),
+            format!(
+                "Rayleigh fit: σ {:.2}°",
+                r.rayleigh.scale_deg / std::f64::consts::SQRT_2
+            ),
+        ));
+    }
+    for (h, colour, name) in [
+        (c.hour_weibull, wei_c, "Weibull"),
+        (c.hour_rayleigh, ray_c, "Rayleigh"),
+    ] {
+        if let Some((x, _)) = h {
+            entries.push((
+                Mark::Cross(colour),
+                format!("largest roll in an hour ({name}): {x:.1}°"),
+            ));
+        }
+    }
+    if let Some(q) = c.one_in_an_hour {
+        entries.push((
+            Mark::Dashed(GREY, 1.0),
+            format!("1/N: N = {:.0} maxima in an hour", 1.0 / q),
+        ));
+    }
+    let caption = fit_caption(
+        area,
+        style,
+        17.0,
+        &[
+            "Roll maxima: probability of exceeding an amplitude".into(),
+            "P(roll maximum > x)".into(),
+        ],
+    );
+    let (x0, x1) = c.x_range;
+    let floor = c.floor;
+    let fx = tick_format(x0, x1);
+    let mut axes = None;
+    with_legend(area, style, &entries, |top| {
+        let mut chart = ChartBuilder::on(top)
+            .caption(caption, style.font(17.0))
+            .margin(style.px(10.0))
+            .margin_right(style.px(18.0))
+            .x_label_area_size(style.px(42.0))
+            .y_label_area_size(style.px(62.0))
+            .build_cartesian_2d(x0..x1, (floor..1.0).log_scale())
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("roll amplitude x (deg)")
+            .y_desc("P(maximum > x)")
+            .x_label_formatter(&fx)
+            .y_label_formatter(&p_label)
+            .label_style(style.font(13.0))
+            .axis_desc_style(style.font(14.0))
+            .light_line_style(RGBColor(235, 235, 235))
+            .bold_line_style(RGBColor(210, 210, 210))
+            .draw()
+            .map_err(err)?;
+        if let Some(q) = c.one_in_an_hour {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(x0, q), (x1, q)],
+                    style.ipx(5.0),
+                    style.ipx(4.0),
+                    style.stroke(GREY, 1.0),
+                ))
+                .map_err(err)?;
+        }
+        chart
+            .draw_series(
+                c.observed
+                    .iter()
+                    .map(|&(x, p)| Circle::new((x, p), style.ipx(3.0), obs_c.mix(0.8).filled())),
+            )
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                c.weibull.iter().copied(),
+                style.stroke(wei_c, 2.0),
+            ))
+            .map_err(err)?;
+        chart
+            .draw_series(DashedLineSeries::new(
+                c.rayleigh.iter().copied(),
+                style.ipx(7.0),
+                style.ipx(4.0),
+                style.stroke(ray_c, 2.0),
+            ))
+            .map_err(err)?;
+        for (h, colour) in [(c.hour_weibull, wei_c), (c.hour_rayleigh, ray_c)] {
+            let Some((x, p)) = h else { continue };
+            let p = p.max(floor);
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(x, floor), (x, p)],
+                    style.stroke(colour, 1.0),
+                )))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Cross::new(
+                    (x, p),
+                    style.ipx(6.0),
+                    style.stroke(colour, 2.5),
+                )))
+                .map_err(err)?;
+        }
+        let corner = |x: f64, p: f64| ((x, p.log10()), chart.backend_coord(&(x, p)));
+        axes = Some(RollMaximaAxes {
+            corner0: corner(x0, floor),
+            corner1: corner(x1, 1.0),
+        });
+        Ok(())
+    })?;
+    axes.ok_or_else(|| "the roll-maxima chart was not drawn".to_string())
 }
