@@ -72,7 +72,10 @@ pub fn check(command: &str, what: &str, inputs: &Inputs) -> Result<()> {
         return Err(Error::field(
             "sea_state",
             "{…}",
-            format!("{what} runs in a regular wave or still water; in an irregular sea use simulate, probability or roll-stats"),
+            format!(
+                "{what} runs in a regular wave{}; in an irregular sea use simulate, probability or roll-stats",
+                if c.still_water { " or still water" } else { " only" }
+            ),
         ));
     }
     if !sea && !wave && !c.still_water && c.regular_wave {

@@ -7,6 +7,7 @@
 import { Engine, Cancelled } from './engine.js';
 import * as charts from './charts.js';
 import { explain } from './messages.js';
+import { setBusyButton } from './sea-needs.js';
 
 const $ = (id) => document.getElementById(id);
 const EMPTY = {
@@ -21,7 +22,7 @@ const TABS = [
   { tab: 'tab-mathieu', panel: 'panel-mathieu', canvas: 'chart-mathieu' },
   { tab: 'tab-decay', panel: 'panel-decay', canvas: 'chart-decay' },
   { tab: 'tab-prob', panel: 'panel-prob', canvas: ['chart-prob-hist', 'chart-prob-exceed', 'chart-prob-conv'] },
-  { tab: 'tab-rollstats', panel: 'panel-rollstats', canvas: [] },
+  { tab: 'tab-rollstats', panel: 'panel-rollstats', canvas: ['chart-rollstats'] },
 ];
 
 /** Bytes of a string in UTF-8 (what the core counts), without encoding a copy of it. */
@@ -104,7 +105,7 @@ export function setupAnalyses(ctx) {
     const msg = $(`${name}-msg`);
     if (button.disabled) return;
     msg.textContent = '';
-    button.disabled = true;
+    setBusyButton(button, true);
     st.className = 'ana-status busy';
     st.textContent = label;
     const t0 = performance.now();
@@ -131,7 +132,7 @@ export function setupAnalyses(ctx) {
       if (name !== 'decay') charts.draw(CANVAS[name], null, 'No result: see the message above the chart');
       return e;
     } finally {
-      button.disabled = false;
+      setBusyButton(button, false);
     }
     return null;
   }

@@ -28,6 +28,7 @@ import { TERMS, termId, lookup } from './glossary.js';
 import { setupGuided } from './guided.js';
 import { buildOfficerFields, seedDimensions, forgetHullFields, DIMENSIONS, redrawCriteriaGz } from './officer-ui.js';
 import { buildSeaFields } from './sea-ui.js';
+import { setCommandSeas } from './sea-needs.js';
 import { setupProbability, showOptions, probabilityCaption } from './probability.js';
 
 const $ = (id) => document.getElementById(id);
@@ -295,6 +296,7 @@ async function main() {
   session.schema = buildSchema(hw.schema().fields);
   session.options = hw.optionDefaults();
   session.limits = hw.limits();
+  setCommandSeas(hw.commandSeas());
   session.defaultUi = defaultUi(session.options);
   session.ui = structuredClone(session.defaultUi);
   // The page starts in the core's default wave (the paper's ω, steepness 1/50, head sea).

@@ -52,6 +52,7 @@ const drawers = {
   'chart-prob-hist': (id, d, s) => hw.drawAngleHistogram(id, d.p, s),
   'chart-prob-exceed': (id, d, s) => hw.drawExceedance(id, d.p, s),
   'chart-prob-conv': (id, d, s) => hw.drawConvergence(id, d.p, s),
+  'chart-rollstats': (id, d, s) => hw.drawRollMaxima(id, d.r, s),
 };
 
 /** Draw chart `id` from `data` (null: the placeholder `empty`). Errors go to the console. */

@@ -13,6 +13,7 @@ import * as state from './state.js';
 import { readOfficer, writeOfficer, officerVisibility, DIMENSIONS } from './officer-ui.js';
 import { isCause } from './officer.js';
 import { readSea, writeSea, seaVisibility, seaInfo } from './sea-ui.js';
+import { updateSeaNeeds } from './sea-needs.js';
 
 const $ = (id) => document.getElementById(id);
 export const FILE_OPTION = '__file__';
@@ -441,6 +442,8 @@ export function updateVisibility() {
   $('sea-fields').hidden = radio('sea') !== 'irregular';
   $('heading-group').hidden = radio('sea') === 'still';
   seaVisibility();
+  // The runs the sea chosen allows (the core's table), each disabled one saying why.
+  updateSeaNeeds(radio('sea'));
   // In a sea from a spectrum the moment comes on at the end of the start-up: no crest rule.
   $('f-crest').hidden = radio('sea') === 'irregular' && $('sea-state-spectrum').value !== 'components';
   officerVisibility();

@@ -15,6 +15,7 @@ import { readForm, saveState, fmt } from './form.js';
 import { numberBox, caseCaption } from './results.js';
 import { checkOptions, PROBABILITY_RANGES, ROLL_STATS_RANGES } from './sea.js';
 import { WASM_SLOWER } from './runs.js';
+import { setBusyButton } from './sea-needs.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -29,6 +30,7 @@ const EMPTY = {
   hist: 'Press “Compute the probability” (in a sea state) to see the dynamic angle’s histogram',
   exceed: 'The probability of exceeding each angle, with its confidence band, shows here',
   conv: 'How the estimates converge with the number of samples shows here',
+  rollstats: 'Press “Compute the roll statistics” (in a sea state) to see the roll maxima and their fits',
 };
 const OPTION_INPUTS = { onsets: 'prob-onsets', seeds: 'prob-seeds', record_s: 'prob-record', confidence: 'prob-confidence' };
 const RS_INPUTS = { seeds: 'rs-seeds', record_s: 'rs-record' };
@@ -102,6 +104,7 @@ function seaCase(ctx, msg, what) {
 
 /** The caption of a downloaded chart of this tab, or null when it shows nothing. */
 export function probabilityCaption(canvas) {
+  if (canvas === 'chart-rollstats') return rsShown?.caption ?? null;
   if (!canvas.startsWith('chart-prob-') || !shown) return null;
   return shown.caption;
 }
@@ -120,7 +123,7 @@ function showError(e, msg, inputs) {
 
 /** Wire both tabs. `ctx`: module (the compiled core), currentCase() of the form. */
 export function setupProbability(ctx) {
-  for (const [k, id] of [['hist', 'chart-prob-hist'], ['exceed', 'chart-prob-exceed'], ['conv', 'chart-prob-conv']]) charts.draw(id, null, EMPTY[k]);
+  for (const [k, id] of [['hist', 'chart-prob-hist'], ['exceed', 'chart-prob-exceed'], ['conv', 'chart-prob-conv'], ['rollstats', 'chart-rollstats']]) charts.draw(id, null, EMPTY[k]);
   showOptions();
   for (const id of [...Object.values(OPTION_INPUTS), ...Object.values(RS_INPUTS)]) $(id).addEventListener('input', keepOptions);
 
@@ -133,7 +136,8 @@ export function setupProbability(ctx) {
   const label = $('prob-progress-label');
 
   function busy(on) {
-    button.disabled = on;
+    setBusyButton(button, on);
+    setBusyButton($('prob-rerun'), on);
     cancelButton.disabled = !on;
     box.hidden = !on;
     st.className = on ? 'ana-status busy' : 'ana-status';
@@ -242,7 +246,7 @@ export function setupProbability(ctx) {
     const bad = checkOptions(options, ROLL_STATS_RANGES);
     showOptionErrors(RS_INPUTS, bad);
     if (bad.length) { rsMsg.textContent = 'Check the options above the button.'; return; }
-    rsButton.disabled = true;
+    setBusyButton(rsButton, true);
     rsCancel.disabled = false;
     rsSt.className = 'ana-status busy';
     rsSt.textContent = 'Running the realisations without the moment…';
@@ -252,7 +256,8 @@ export function setupProbability(ctx) {
       const r = await rsEngine.call('rollStats', { scenario: f.scenario, options }, (done, total) => {
         rsSt.textContent = `Realisation ${done} of ${total} done…`;
       });
-      rsShown = { scenario: JSON.stringify(f.scenario), result: r };
+      const caption = `${caseCaption(f, null, null)} · roll statistics: ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s`;
+      rsShown = { scenario: JSON.stringify(f.scenario), result: r, caption };
       showRollStats(r);
       rsSt.className = 'ana-status';
       rsSt.textContent = `Done in ${fmt((performance.now() - t0) / 1000, 1)} s.`;
@@ -262,7 +267,7 @@ export function setupProbability(ctx) {
       if (e instanceof Cancelled) rsMsg.textContent = 'Cancelled.';
       else showError(e, rsMsg, RS_INPUTS);
     } finally {
-      rsButton.disabled = false;
+      setBusyButton(rsButton, false);
       rsCancel.disabled = true;
     }
   });
@@ -281,7 +286,7 @@ function markStale() {
   $('prob-stale').hidden = !stale;
   $('panel-prob').classList.toggle('is-stale', stale);
   const rsStale = !!rsShown && JSON.stringify(f.scenario) !== rsShown.scenario;
-  if (rsStale && !$('run-rollstats').disabled) $('rollstats-status').textContent = 'The inputs changed since: compute again for the current case.';
+  if (rsStale && $('run-rollstats').dataset.busy !== '1') $('rollstats-status').textContent = 'The inputs changed since: compute again for the current case.';
 }
 
 function show({ result: r, workers, seconds }) {
@@ -342,4 +347,5 @@ function showRollStats(r) {
   const notes = $('rollstats-notes');
   notes.replaceChildren();
   for (const t of [...r.notes, `hydrodynamics: ${r.hydrodynamics}`]) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
+  charts.draw('chart-rollstats', { r }, EMPTY.rollstats);
 }

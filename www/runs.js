@@ -5,6 +5,7 @@
 import { session } from './session.js';
 import { Engine, Pool, Cancelled } from './engine.js';
 import * as state from './state.js';
+import { seaBlocked, setBusyButton } from './sea-needs.js';
 import { readForm, linkScenario, saveState, updateInfo, updateVisibility, fillOwnLoading, fmt, isMeshFile } from './form.js';
 import {
   coreErrors, setStatus, setMsg, showMsgs, showCoreError, focusFirst, message, explain,
@@ -246,7 +247,8 @@ function compareMeshes(f, r) {
 function setBusy(kind, label) {
   session.busy = kind;
   $('run-simulate').disabled = !!kind;
-  $('run-sweep').disabled = !!kind;
+  setBusyButton($('run-sweep'), !!kind);
+  setBusyButton($('rerun-sweep'), !!kind);
   $('cancel').disabled = !kind;
   $('progress-box').hidden = !kind;
   if (kind) {
@@ -388,6 +390,8 @@ async function simulateCase(opts) {
 
 export async function runSweep() {
   if (session.busy) return;
+  // The sea chosen stops the sweep (its button says why): the stale note's button too.
+  if (seaBlocked('run-sweep')) { setStatus(`Not run: ${$('run-sweep').dataset.seaNeed}`, 'error'); return; }
   const f = currentCase();
   showMsgs(f.errors);
   if (f.errors.length) { setStatus('Not run: check the highlighted fields.', 'error'); focusFirst(f.errors); return; }

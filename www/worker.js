@@ -69,7 +69,8 @@ const jobs = {
   // What a command would cost, without running it (asked before a case the visitor did not start).
   estimate: (m) => hw.estimateCost(m.command, m.scenario, m.options ?? null),
   // Checks that the scenario's hydrodynamics can be built (the start-up, no response runs).
-  probe: (m) => { hw.sweepPositions(m.scenario, [], false); return true; },
+  // The sea is left out: the sweep refuses a sea state, and the coefficients do not depend on it.
+  probe: (m) => { hw.sweepPositions({ ...m.scenario, sea_state: null }, [], false); return true; },
   sweepPositions: (m) => hw.sweepPositions(m.scenario, m.positions, m.full,
     (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
   // The statistics of a sea state (probability.js): a share of a probability run split over

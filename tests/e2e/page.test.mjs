@@ -1013,16 +1013,21 @@ test('analyses: GM in waves, roll spectrum, Mathieu chart and decay fit', { time
   assert.ok(await nonBlankPixels(page, 'chart-gm-wave') > 8000, 'GM chart redrawn');
   // The results say when the form's case has changed since (here: the damping just written).
   assert.match(await page.textContent('#gm-status'), /inputs changed since/);
-  // In still water GM in waves and the Mathieu chart say why not, next to their buttons.
+  // In still water GM in waves and the Mathieu chart need a wave (the core's table): their
+  // buttons wait, each saying why next to it; the results shown are marked out of date.
   await page.check('input[name="sea"][value="still"]');
-  await page.click('#run-gm');
-  await page.waitForFunction(() => /needs a wave/.test(document.getElementById('gm-msg').textContent));
+  assert.equal(await page.isDisabled('#run-gm'), true);
+  assert.match(await page.textContent('#run-gm-need'), /^GM in the wave needs a wave: choose a regular wave under Sea\.$/);
   await openAnalysis(page, 'mathieu');
-  await page.click('#run-mathieu');
-  await page.waitForFunction(() => /needs a wave/.test(document.getElementById('mathieu-msg').textContent));
-  assert.equal(await page.evaluate(() => document.getElementById('mathieu-numbers').children.length), 0, 'old numbers cleared');
-  assert.equal(await page.isHidden('#mathieu-verdict'), true);
+  assert.equal(await page.isDisabled('#run-mathieu'), true);
+  assert.equal(await page.isVisible('#run-mathieu-need'), true);
+  assert.match(await page.textContent('#run-mathieu-need'), /^The Mathieu chart needs a wave/);
+  await page.waitForFunction(() => /inputs changed since/.test(document.getElementById('mathieu-status').textContent));
   await page.locator('#panel-mathieu').screenshot({ path: path.join(shots, 'analyses-mathieu-still-water.png') });
+  // Back in a wave they run again.
+  await page.check('input[name="sea"][value="wave"]');
+  assert.equal(await page.isEnabled('#run-mathieu'), true);
+  assert.equal(await page.isHidden('#run-mathieu-need'), true);
   await done();
 });
 

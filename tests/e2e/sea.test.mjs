@@ -65,6 +65,17 @@ async function nonBlankPixels(page, id) {
   }, id);
 }
 
+/** Pixels of a canvas within a few levels of the colour `rgb`. */
+async function colourPixels(page, id, rgb) {
+  return page.evaluate(([id, rgb]) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - rgb[0]) < 12 && Math.abs(d[i + 1] - rgb[1]) < 12 && Math.abs(d[i + 2] - rgb[2]) < 12) n++;
+    return n;
+  }, [id, rgb]);
+}
+
 /** Pixels of the band's fill colour (200, 220, 240) in a canvas. */
 async function bandPixels(page, id) {
   return page.evaluate((id) => {
@@ -192,10 +203,11 @@ test('a small probability run on the pool: histogram and exceedance with its ban
   // A change of the sea marks the result out of date.
   await page.fill('#sea-state-seed', '9');
   await page.waitForFunction(() => !document.getElementById('prob-stale').hidden);
-  // Without a sea state the tab says what to do.
+  // Without a sea state the button waits and says what to do (the rerun of the stale note too).
   await page.check('input[name="sea"][value="wave"]');
-  await page.click('#run-prob');
-  assert.match(await page.textContent('#prob-msg'), /needs a sea state: choose “sea state \(irregular\)”/);
+  assert.equal(await page.isDisabled('#run-prob'), true);
+  assert.equal(await page.isDisabled('#prob-rerun'), true);
+  assert.match(await page.textContent('#run-prob-need'), /needs a sea state: choose “sea state \(irregular\)”/);
   await done();
 });
 
@@ -232,7 +244,69 @@ test('roll statistics without the moment in a sea state', { timeout: 240000 }, a
   const direct = hw.rollStats(scenario, { seeds: 1, record_s: 120 });
   const shown = direct.weibull.largest_in_an_hour_deg.toLocaleString('en-GB', { minimumFractionDigits: 1, maximumFractionDigits: 1 });
   assert.ok(text.includes(`Largest roll in an hour (Weibull)${shown}`), `${text} has ${shown}`);
+  // The chart of the maxima: the observed points (blue at 80 % over white), the Weibull fit (green) and the
+  // Rayleigh fit (orange) are drawn, not the placeholder.
+  await page.locator('#chart-rollstats').scrollIntoViewIfNeeded();
+  assert.ok(await nonBlankPixels(page, 'chart-rollstats') > 3000, 'the roll maxima chart is drawn');
+  for (const [name, rgb] of [['observed', [51, 142, 193]], ['Weibull', [0, 158, 115]], ['Rayleigh', [213, 94, 0]]]) {
+    assert.ok(await colourPixels(page, 'chart-rollstats', rgb) > 150, `${name} drawn`);
+  }
+  assert.ok(direct.maxima_deg.length >= 10, `${direct.maxima_deg.length} maxima`);
+  await page.locator('#panel-rollstats').screenshot({ path: path.join(shots, 'sea-rollstats-1366.png') });
   await done();
+  // On a phone.
+  const phone = await openPage({ viewport: { width: 390, height: 844 }, hash: linkOf(scenario, { rollStats: { seeds: 1, record_s: 120 } }) });
+  await phone.page.click('#tab-rollstats');
+  await phone.page.click('#run-rollstats');
+  await phone.page.waitForFunction(() => /^Done in/.test(document.getElementById('rollstats-status').textContent), null, { timeout: 200000 });
+  await phone.page.locator('#chart-rollstats').scrollIntoViewIfNeeded();
+  assert.ok(await colourPixels(phone.page, 'chart-rollstats', [0, 158, 115]) > 80, 'the Weibull fit drawn on a phone');
+  await phone.page.locator('#panel-rollstats').screenshot({ path: path.join(shots, 'sea-rollstats-390.png') });
+  await phone.done();
+});
+
+test('in a sea state the runs that need a regular wave wait, saying why, from a link too; they run again in a regular wave', { timeout: 240000 }, async () => {
+  const blocked = ['run-sweep', 'run-gm', 'run-mathieu'];
+  const table = hw.commandSeas();
+  for (const [id, command] of [['run-sweep', 'sweep'], ['run-gm', 'gm-wave'], ['run-mathieu', 'mathieu']]) {
+    assert.equal(table.find((c) => c.command === command).sea_state, false, `${id}: the core refuses ${command} in a sea state`);
+  }
+  for (const viewport of [{ width: 1366, height: 900 }, { width: 390, height: 844 }]) {
+    // A link with a sea state opens with those buttons disabled.
+    const { page, done } = await openPage({ viewport, hash: linkOf(SMALL) });
+    assert.equal(await page.isChecked('input[name="sea"][value="irregular"]'), true);
+    for (const id of blocked) {
+      assert.equal(await page.isDisabled(`#${id}`), true, `${id} disabled`);
+      assert.match(await page.getAttribute(`#${id}`, 'aria-describedby'), new RegExp(`${id}-need`));
+    }
+    assert.equal(await page.isVisible('#run-sweep-need'), true);
+    assert.match(await page.textContent('#run-sweep-need'), /^The crest sweep needs a regular wave or still water: in a sea state the crest at the onset is a matter of chance\. For this sea use the “Probability \(sea state\)” tab, or choose a regular wave under Sea\. Open the Probability tab$/);
+    assert.match(await page.textContent('#run-gm-need'), /^GM in the wave needs a regular wave: .*“Probability \(sea state\)” tab/);
+    // The runs a sea state allows are not stopped.
+    for (const id of ['run-simulate', 'run-spectrum', 'run-prob', 'run-rollstats']) assert.equal(await page.isEnabled(`#${id}`), true, `${id} enabled`);
+    assert.equal(await page.isHidden('#run-prob-need'), true);
+    const wide = viewport.width > 700;
+    await page.locator('#run-bar').screenshot({ path: path.join(shots, `sea-sweep-disabled-${viewport.width}.png`) });
+    await page.click('#tab-gm');
+    await page.locator('#panel-gm').screenshot({ path: path.join(shots, `sea-gm-disabled-${viewport.width}.png`) });
+    // The note's button opens the Probability tab.
+    await page.click('#run-gm-need button');
+    assert.equal(await page.getAttribute('#tab-prob', 'aria-selected'), 'true');
+    assert.equal(await page.isVisible('#panel-prob'), true);
+    // A regular wave: enabled, the reasons gone; a sea state again: disabled again.
+    await page.check('input[name="sea"][value="wave"]');
+    for (const id of blocked) assert.equal(await page.isEnabled(`#${id}`), true, `${id} enabled in a wave`);
+    assert.equal(await page.isHidden('#run-sweep-need'), true);
+    await page.check('input[name="sea"][value="irregular"]');
+    for (const id of blocked) assert.equal(await page.isDisabled(`#${id}`), true, `${id} disabled again`);
+    if (wide) {
+      // Still water: the sweep runs, GM in the wave needs a wave.
+      await page.check('input[name="sea"][value="still"]');
+      assert.equal(await page.isEnabled('#run-sweep'), true);
+      assert.match(await page.textContent('#run-gm-need'), /needs a wave: choose a regular wave/);
+    }
+    await done();
+  }
 });
 
 test('the radiation choice: memory from a link is priced and asked about, runs with its fit, and with no radiation coefficients says what to choose', { timeout: 300000 }, async () => {
