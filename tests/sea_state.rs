@@ -463,3 +463,29 @@ fn every_command_refuses_exactly_the_seas_its_table_entry_refuses() {
     assert_eq!(refusals, 5 + 3 + 4);
     assert!(of("mathieu").is_some_and(|c| c.regular_wave && !c.still_water && !c.sea_state));
 }
+
+/// The weather criterion's time-domain run is in still water and the regular wave only: a
+/// sea state in the scenario is left out of its still-water run (the same numbers as the
+/// scenario without it) and said in its notes.
+#[test]
+fn the_weather_criterion_in_the_time_domain_leaves_a_sea_state_out() {
+    let windage = r#""criteria":{"windage_area_m2":1200,"windage_height_m":8},"hydrodynamics":"none","duration_s":30"#;
+    let calm = scenario(&format!("{{{windage}}}"));
+    let sea = scenario(&format!(
+        r#"{{{windage},"sea_state":{{"hs_m":4,"tp_s":9,"component_count":16,"seed":7}}}}"#
+    ));
+    let a = api::criteria(&calm, true, None).unwrap();
+    let b = api::criteria(&sea, true, None).unwrap();
+    let (a, b) = (
+        a.weather_time_domain.unwrap(),
+        b.weather_time_domain.unwrap(),
+    );
+    assert_eq!(a.still_water.max_roll_deg, b.still_water.max_roll_deg);
+    assert_eq!(a.still_water.sea, "still water");
+    assert!(b.wave.is_none());
+    assert!(
+        b.notes.iter().any(|n| n.contains("sea state is not used")),
+        "{:?}",
+        b.notes
+    );
+}
