@@ -38,15 +38,18 @@ const WORDS = {
 /**
  * Why `command` cannot run in the sea `choice` ('still', 'wave' or 'irregular') by the core's
  * `table` (`commandSeas()`), in the page's words with what to do instead; null when it can
- * (or when the table does not know the command: the core then decides).
+ * (or when the table does not know the command: the core then decides). `short`: the need
+ * alone, for the form's run bar (kept in view, so kept to a line or two; its note has the
+ * button to the Probability tab).
  */
-export function seaNeed(command, choice, table) {
+export function seaNeed(command, choice, table, { short = false } = {}) {
   const c = (table ?? []).find((x) => x.command === command);
   const sea = SEA_OF_CHOICE[choice];
   if (!c || !sea || c[sea]) return null;
   const [name, why] = WORDS[command] ?? [`“${command}”`, ''];
   if (sea === 'sea_state') {
     const needs = c.still_water ? 'a regular wave or still water' : 'a regular wave';
+    if (short) return `${name} needs ${needs}, not a sea state.`;
     return `${name} needs ${needs}${why ? `: ${why}` : ''}. For this sea use the “Probability (sea state)” tab, or choose a regular wave under Sea.`;
   }
   if (c.sea_state && !c.regular_wave && !c.still_water) {
@@ -101,7 +104,8 @@ export function updateSeaNeeds(choice) {
   for (const [id, command] of Object.entries(BUTTON_COMMAND)) {
     const button = $(id);
     if (!button) continue;
-    const why = seaNeed(command, choice, table);
+    const short = !!button.closest('#run-bar');
+    const why = seaNeed(command, choice, table, { short });
     if (why) button.dataset.seaNeed = why; else delete button.dataset.seaNeed;
     settle(button);
     if (REPEATS.has(id)) continue;

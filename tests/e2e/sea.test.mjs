@@ -280,7 +280,8 @@ test('in a sea state the runs that need a regular wave wait, saying why, from a 
       assert.match(await page.getAttribute(`#${id}`, 'aria-describedby'), new RegExp(`${id}-need`));
     }
     assert.equal(await page.isVisible('#run-sweep-need'), true);
-    assert.match(await page.textContent('#run-sweep-need'), /^The crest sweep needs a regular wave or still water: in a sea state the crest at the onset is a matter of chance\. For this sea use the “Probability \(sea state\)” tab, or choose a regular wave under Sea\. Open the Probability tab$/);
+    // The form's run bar (always in view) says it short, with the way to the Probability tab.
+    assert.equal(await page.textContent('#run-sweep-need'), 'The crest sweep needs a regular wave or still water, not a sea state. Open the Probability tab');
     assert.match(await page.textContent('#run-gm-need'), /^GM in the wave needs a regular wave: .*“Probability \(sea state\)” tab/);
     // The runs a sea state allows are not stopped.
     for (const id of ['run-simulate', 'run-spectrum', 'run-prob', 'run-rollstats']) assert.equal(await page.isEnabled(`#${id}`), true, `${id} enabled`);

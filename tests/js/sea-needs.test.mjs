@@ -58,6 +58,7 @@ test('a button is stopped exactly where the core refuses its command, with a rea
   assert.equal(N.seaNeed('sweep', 'still', table), null);
   assert.match(N.seaNeed('sweep', 'irregular', table), /^The crest sweep needs a regular wave or still water: in a sea state the crest at the onset is a matter of chance\./);
   assert.match(N.seaNeed('mathieu', 'irregular', table), /^The Mathieu chart needs a regular wave:/);
+  assert.equal(N.seaNeed('sweep', 'irregular', table, { short: true }), 'The crest sweep needs a regular wave or still water, not a sea state.');
   // A command the table does not know is left to the core.
   assert.equal(N.seaNeed('no-such', 'irregular', table), null);
 });
