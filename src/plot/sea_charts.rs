@@ -238,6 +238,50 @@ fn p_label(v: &f64) -> String {
     }
 }
 
+/// The axes of a chart of exceedance probabilities: `x` linear, P on a log scale from
+/// `floor` to 1.
+type LogP = Cartesian2d<plotters::coord::types::RangedCoordf64, LogCoord<f64>>;
+
+/// A chart with a log probability axis from `floor` to 1 over `x` on `top`, captioned.
+fn log_p_chart<'a, DB: DrawingBackend>(
+    top: &'a DrawingArea<DB, Shift>,
+    style: &Style,
+    caption: &str,
+    (x0, x1): (f64, f64),
+    floor: f64,
+) -> Result<ChartContext<'a, DB, LogP>, String> {
+    ChartBuilder::on(top)
+        .caption(caption, style.font(17.0))
+        .margin(style.px(10.0))
+        .margin_right(style.px(18.0))
+        .x_label_area_size(style.px(42.0))
+        .y_label_area_size(style.px(62.0))
+        .build_cartesian_2d(x0..x1, (floor..1.0).log_scale())
+        .map_err(err)
+}
+
+/// The grid and the axes of a [`log_p_chart`], probabilities labelled 1, 0.1, …, 1e-3.
+fn log_p_mesh<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, LogP>,
+    style: &Style,
+    (x_desc, y_desc): (&str, &str),
+    (x0, x1): (f64, f64),
+) -> PlotResult {
+    let fx = tick_format(x0, x1);
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&fx)
+        .y_label_formatter(&p_label)
+        .label_style(style.font(13.0))
+        .axis_desc_style(style.font(14.0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .draw()
+        .map_err(err)
+}
+
 /// The exceedance curve P(angle > x) (log scale) with its confidence band, each
 /// threshold's estimate as a dot with its interval (a whisker), and the thresholds.
 pub fn draw_exceedance<DB: DrawingBackend>(
@@ -339,16 +383,8 @@ pub fn draw_exceedance<DB: DrawingBackend>(
             "P(angle > x)".into(),
         ],
     );
-    let fx = tick_format(x0, x1);
     with_legend(area, style, &entries, |top| {
-        let mut chart = ChartBuilder::on(top)
-            .caption(caption, style.font(17.0))
-            .margin(style.px(10.0))
-            .margin_right(style.px(18.0))
-            .x_label_area_size(style.px(42.0))
-            .y_label_area_size(style.px(62.0))
-            .build_cartesian_2d(x0..x1, (floor..1.0).log_scale())
-            .map_err(err)?;
+        let mut chart = log_p_chart(top, style, &caption, (x0, x1), floor)?;
         // The band: the region between the lower and the upper curve, filled.
         if upper.len() >= 2 {
             let mut poly = upper.clone();
@@ -360,18 +396,12 @@ pub fn draw_exceedance<DB: DrawingBackend>(
                 )))
                 .map_err(err)?;
         }
-        chart
-            .configure_mesh()
-            .x_desc("dynamic angle x (deg)")
-            .y_desc("P(angle > x)")
-            .x_label_formatter(&fx)
-            .y_label_formatter(&p_label)
-            .label_style(style.font(13.0))
-            .axis_desc_style(style.font(14.0))
-            .light_line_style(RGBColor(235, 235, 235))
-            .bold_line_style(RGBColor(210, 210, 210))
-            .draw()
-            .map_err(err)?;
+        log_p_mesh(
+            &mut chart,
+            style,
+            ("dynamic angle x (deg)", "P(angle > x)"),
+            (x0, x1),
+        )?;
         chart
             .draw_series(LineSeries::new(curve, style.stroke(PALETTE[0], 2.0)))
             .map_err(err)?;
@@ -724,29 +754,15 @@ pub fn draw_roll_maxima_mapped<DB: DrawingBackend>(
     );
     let (x0, x1) = c.x_range;
     let floor = c.floor;
-    let fx = tick_format(x0, x1);
     let mut axes = None;
     with_legend(area, style, &entries, |top| {
-        let mut chart = ChartBuilder::on(top)
-            .caption(caption, style.font(17.0))
-            .margin(style.px(10.0))
-            .margin_right(style.px(18.0))
-            .x_label_area_size(style.px(42.0))
-            .y_label_area_size(style.px(62.0))
-            .build_cartesian_2d(x0..x1, (floor..1.0).log_scale())
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("roll amplitude x (deg)")
-            .y_desc("P(maximum > x)")
-            .x_label_formatter(&fx)
-            .y_label_formatter(&p_label)
-            .label_style(style.font(13.0))
-            .axis_desc_style(style.font(14.0))
-            .light_line_style(RGBColor(235, 235, 235))
-            .bold_line_style(RGBColor(210, 210, 210))
-            .draw()
-            .map_err(err)?;
+        let mut chart = log_p_chart(top, style, &caption, (x0, x1), floor)?;
+        log_p_mesh(
+            &mut chart,
+            style,
+            ("roll amplitude x (deg)", "P(maximum > x)"),
+            (x0, x1),
+        )?;
         if let Some(q) = c.one_in_an_hour {
             chart
                 .draw_series(DashedLineSeries::new(
