@@ -355,6 +355,14 @@ pub fn option_defaults() -> Result<JsValue, JsValue> {
     })
 }
 
+/// `commandSeas()`: which seas each command runs in, `[{command, still_water, regular_wave,
+/// sea_state}]` (`command_seas::COMMAND_SEAS`, the table the commands' own checks read): the
+/// page disables a button whose command would refuse the sea chosen.
+#[wasm_bindgen(js_name = commandSeas)]
+pub fn command_seas() -> Result<JsValue, JsValue> {
+    to_js(&crate::command_seas::COMMAND_SEAS)
+}
+
 /// `crestPositions(options)`: the crest positions (x/Lpp) a sweep with options `{from, to,
 /// step}` runs (default 0:1:0.05), checked as the sweep checks them.
 #[wasm_bindgen(js_name = crestPositions)]
@@ -840,5 +848,15 @@ pub fn draw_exceedance(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Resul
 pub fn draw_convergence(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::outputs::ProbabilityOut = chart_input(p, "probability")?;
     crate::plot::sea_charts::draw_convergence(&canvas_area(canvas_id)?, &v, &chart_style(scale))
+        .map_err(js_error)
+}
+
+/// `drawRollMaxima(canvasId, rollStats, scale)`: the roll maxima of a `rollStats()` result
+/// as P(maximum > x) on a log scale, with the fitted Rayleigh and Weibull curves and the
+/// largest roll in an hour of each.
+#[wasm_bindgen(js_name = drawRollMaxima)]
+pub fn draw_roll_maxima(canvas_id: &str, r: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
+    let v: crate::outputs::RollStatsOut = chart_input(r, "roll statistics")?;
+    crate::plot::sea_charts::draw_roll_maxima(&canvas_area(canvas_id)?, &v, &chart_style(scale))
         .map_err(js_error)
 }
