@@ -263,29 +263,35 @@ pub fn simulate_in(
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::budget::estimate("simulate", &inputs, Work::Simulate)?.check()?;
     let case = case_of(scenario, &inputs, shared)?;
-    if options.loads && case.memory.is_some() {
-        // The samples carry the physical states only, not the memory states the radiation
-        // force of a memory run needs.
-        return Err(Error::field(
-            "radiation",
-            "\"memory\"",
-            "the loads export is not available with radiation memory yet: use radiation constant for it",
-        ));
-    }
     let crest_position = scenario.heeling.crest_position;
     let run = simulation::run(&case)?;
     let r = &run.response;
     let mut series = Series::default();
     let mut loads = options.loads.then(Loads::default);
-    // The loads at each sample, from the same model the integrator ran (for export/checks).
-    let mut model = case.model(case.schedule(run.t_on));
-    for s in &run.samples {
+    // The loads at each sample, from the same model the integrator ran (for export/checks):
+    // with radiation memory, the memory's equations with the memory states at the sample
+    // (their force is in the radiation terms).
+    let schedule = case.schedule(run.t_on);
+    let mut model = case.model(schedule);
+    let mut memory = case
+        .memory
+        .as_deref()
+        .map(|m| crate::radiation::MemorySystem {
+            model: case.memory_model(m, schedule),
+            memory: m,
+        });
+    let ns = memory.as_ref().map_or(0, |m| m.memory.states());
+    let mut dx = vec![0.0; ns];
+    for (i, s) in run.samples.iter().enumerate() {
         series.push(simulation::series_row(&case, s));
         series
             .wave_elevation_at_g_m
             .push(case.elevation_at_g(s.0, &s.1));
         if let Some(l) = loads.as_mut() {
-            l.push(&model.loads(s.0, &s.1));
+            l.push(&match memory.as_mut() {
+                Some(m) => m.loads(s.0, &s.1, &run.sample_memory[i * ns..(i + 1) * ns], &mut dx),
+                None => model.loads(s.0, &s.1),
+            });
         }
     }
     let profile = simulation::wave_profile(&case, run.t_on, &run.y_on, PROFILE_POINTS);

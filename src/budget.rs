@@ -43,8 +43,11 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// panels of the coarse DTMB 5415 (`BENCHMARKS.md`), 17 ns a panel, rounded up to cover the
 /// rest of a right-hand-side evaluation.
 pub const PANEL_SECONDS: f64 = 20e-9;
-/// Seconds of one 2D section solve of strip theory (about 24 segments) on the reference core.
-pub const STRIP_SOLVE_SECONDS: f64 = 4e-3;
+/// Seconds of one 2D section solve of strip theory (about 24 segments) on the reference core,
+/// with its share of the frequency's Froude–Krylov integrals: `coefficients` of DTMB 5415 at
+/// 121 frequencies takes 2.6 s at zero speed and 4.5 s at 7.8 m/s (21 and 37 ms a frequency
+/// of 26 solves, 2026-12-18); the radiation-only table of the memory fit 0.9 ms a solve.
+pub const STRIP_SOLVE_SECONDS: f64 = 1.5e-3;
 /// Strips of the strip-theory model and its transom section: solves per frequency.
 pub const STRIP_SOLVES_PER_FREQUENCY: f64 = 26.0;
 /// Pressure integrals of the still-water stability (equilibrium, GZ on a 1° grid to past the
@@ -256,8 +259,9 @@ fn startup_s(te: Option<f64>) -> f64 {
 /// Strip-theory frequencies of the radiation memory's fit (`radiation::HeavePitchMemory`):
 /// its table at zero speed and the encounter frequency once more at zero speed for the
 /// speed part of the damping; 0 with constant radiation or panel-code coefficients (read,
-/// not computed). Measured: the default regular-wave `simulate` takes 3.8 s with memory
-/// against 0.23 s without (quiet machine, native), where this prices 46 × 26 solves, 4.8 s.
+/// not computed). Measured: the default regular-wave `simulate` takes 1.17–1.29 s with
+/// memory against 0.12 s without (quiet machine, native), where this prices 46 × 26 solves,
+/// 1.8 s (the table's solves skip the Froude–Krylov integral the price includes).
 fn memory_frequencies(inputs: &Inputs) -> f64 {
     let strip = inputs.hydrodynamics == crate::hydro_source::Hydrodynamics::Strip;
     if strip && inputs.radiation == crate::radiation::Radiation::Memory {

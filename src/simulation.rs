@@ -851,6 +851,15 @@ impl Settled {
     }
 }
 
+/// A memory state at `t` (s, inside the accepted step `s`) from its dense-output row `c`.
+fn memory_state_at(c: &[f64; 5], s: &Step<'_, N>, t: f64) -> f64 {
+    if t == s.t1 {
+        c[0] + c[1]
+    } else {
+        interpolate_coefficients(c, s.t0, s.h(), t)
+    }
+}
+
 /// Run the start-up without a moment, from 0 to the end of the onset window (one encounter
 /// period and a bit after `t_settle`; in still water, to `t_settle`).
 pub fn settle(case: &Case) -> Result<Settled> {
@@ -921,6 +930,9 @@ pub struct Run {
     pub response: Response,
     /// Samples (t s, state, heeling moment N·m) from t = 0 to the end of the response.
     pub samples: Vec<(f64, [f64; N], f64)>,
+    /// With radiation memory, the memory states at each sample ([`Response::sample_memory`],
+    /// from t = 0); empty without memory.
+    pub sample_memory: Vec<f64>,
 }
 
 impl Run {
@@ -938,6 +950,12 @@ pub fn run(case: &Case) -> Result<Run> {
     let x_on = settled.memory_at(t_on)?;
     let mut response = respond(case, t_on, y_on, &x_on, true, false)?;
     let mut samples = startup_samples(&settled, t_on)?;
+    let mut sample_memory =
+        Vec::with_capacity(settled.memory_states * samples.len() + response.sample_memory.len());
+    for (t, ..) in &samples {
+        sample_memory.extend(settled.memory_at(*t)?);
+    }
+    sample_memory.append(&mut response.sample_memory);
     samples.append(&mut response.samples);
     Ok(Run {
         settled,
@@ -945,6 +963,7 @@ pub fn run(case: &Case) -> Result<Run> {
         y_on,
         response,
         samples,
+        sample_memory,
     })
 }
 
@@ -1024,6 +1043,10 @@ pub struct Response {
     pub extrema: Vec<(f64, f64)>,
     /// Recorded samples (t, state, heeling moment N·m), when asked for.
     pub samples: Vec<(f64, [f64; N], f64)>,
+    /// With radiation memory, the memory states at each recorded sample (the ODE's scaled
+    /// states, `radiation` module docs), `memory_states` per sample, sample-major: what the
+    /// loads at a sample need besides its physical state. Empty without memory.
+    pub sample_memory: Vec<f64>,
     /// Integrator statistics of the response.
     pub stats: Stats,
 }
@@ -1071,7 +1094,7 @@ pub fn respond(
     }
     let cap = case.capsize_angle;
     let mut blown = None;
-    let (stats, _) = case.integrate(schedule, t_on, y_on, x_on, t_end, &stops, |s, _| {
+    let (stats, _) = case.integrate(schedule, t_on, y_on, x_on, t_end, &stops, |s, rows| {
         blown = case.diverged(s.t1, s.y1);
         if blown.is_some() {
             return Control::Stop;
@@ -1102,6 +1125,8 @@ pub fn respond(
                 let y = s.interpolate(next_sample);
                 r.samples
                     .push((next_sample, y, schedule.at(next_sample, y[PHI])));
+                r.sample_memory
+                    .extend(rows.iter().map(|c| memory_state_at(c, s, next_sample)));
                 next_sample += OUTPUT_INTERVAL_S;
             }
         }

@@ -341,14 +341,107 @@ fn the_budget_prices_the_memory_fit_and_its_extra_steps() {
     let table = (heelwave::radiation::TABLE_FREQUENCIES as f64 + 1.0) * STRIP_SOLVES_PER_FREQUENCY;
     assert!((memory.strip_solves - constant.strip_solves - table).abs() < 1e-9);
     assert!((memory.evaluations / constant.evaluations - 1.18).abs() < 1e-9);
-    // Measured on a quiet machine: 3.8 s with memory against 0.23 s without; the priced
-    // difference is the table's solves (4.8 s) and the extra steps, within 1.5× of 3.6 s.
+    // Measured on a quiet machine: 1.17–1.29 s with memory against 0.12 s without, 1.05–1.17 s
+    // more; the priced difference is the table's solves (1.8 s) and the extra steps: not
+    // below the measured difference, and within twice it.
     let extra = memory.seconds - constant.seconds;
     assert!(
-        extra > table * STRIP_SOLVE_SECONDS && extra < 1.5 * 3.6,
+        extra > table * STRIP_SOLVE_SECONDS && extra > 1.17 && extra < 2.0 * 1.05,
         "{extra} s"
     );
     // Without radiation coefficients nothing is fitted (and the run is refused anyway).
     let none = of(r#"{"wave":{},"hydrodynamics":"none"}"#);
     assert_eq!(none.strip_solves, 0.0);
+}
+
+/// The complex amplitude at ω (rad/s) of the samples `f` at times `t` (s): least squares of
+/// f ≈ c0 + Re(F e^{iωt}) (the constant and the other harmonics fall out).
+fn harmonic(t: &[f64], f: &[f64], w: f64) -> nalgebra::Complex<f64> {
+    let mut m = nalgebra::Matrix3::<f64>::zeros();
+    let mut r = nalgebra::Vector3::<f64>::zeros();
+    for (&ti, &fi) in t.iter().zip(f) {
+        let b = nalgebra::Vector3::new(1.0, (w * ti).cos(), -(w * ti).sin());
+        m += b * b.transpose();
+        r += b * fi;
+    }
+    let x = m.lu().solve(&r).expect("a harmonic fit");
+    nalgebra::Complex::new(x[1], x[2])
+}
+
+#[test]
+fn exported_loads_with_memory_are_the_frequency_domain_radiation_force() {
+    // A small regular head wave at zero speed with radiation memory and no moment: past the
+    // settling the heave and pitch are periodic at ω, and the exported radiation heave force
+    // and pitch moment are the memory's convolution (A∞ is in the mass matrix, not in the
+    // export), whose harmonic at ω is F = −[B(ω) + iω(A(ω) − A∞)] V for the velocity
+    // harmonic V = (Ż, θ̇) (Z down: Ż = −heave rate), with e^{iωt}. Harmonics by least
+    // squares over the last 6 periods. Two references: the fitted model's own A(ω), B(ω)
+    // (checks the export, the memory states carried to each sample; without them the force
+    // would be zero), to 0.1 % of |F| (measured 0.007 %); and strip theory's, to the fit's 5 % (the RAO scan's
+    // bound above).
+    let w = 0.6283;
+    let json = format!(
+        r#"{{"wave":{{"omega_rad_s":{w},"steepness":0.01}},"duration_s":80,"heeling":{{"lever_m":0.0}},"radiation":"memory"}}"#
+    );
+    let s: Scenario = serde_json::from_str(&json).unwrap();
+    let out =
+        heelwave::api::simulate_with(&s, None, heelwave::api::SimulateOptions { loads: true })
+            .unwrap();
+    let loads = out.loads.as_ref().expect("loads asked for");
+    let c = heelwave::api::coefficients(
+        &s,
+        &heelwave::api::OmegaRange {
+            from: w,
+            to: w,
+            step: 1.0,
+        },
+        None,
+    )
+    .unwrap();
+    let case = heelwave::api::case(&s, None).unwrap();
+    let model = &case.memory.as_ref().expect("memory").fit.model;
+    let t_end = *out.series.t_s.last().unwrap();
+    let tail: Vec<usize> = (0..out.series.t_s.len())
+        .filter(|&i| out.series.t_s[i] >= t_end - 6.0 * 2.0 * PI / w)
+        .collect();
+    assert!(tail.len() > 300 && out.series.t_s[tail[0]] > out.settle_time_s);
+    let pick = |v: &[f64]| tail.iter().map(|&i| v[i]).collect::<Vec<f64>>();
+    let t = pick(&out.series.t_s);
+    let vz = harmonic(&t, &pick(&out.series.heave_rate_m_s), w) * -1.0;
+    let q = harmonic(&t, &pick(&out.series.pitch_rate_deg_s), w) * PI / 180.0;
+    let got = [
+        harmonic(&t, &pick(&loads.radiation_heave_n), w),
+        harmonic(&t, &pick(&loads.radiation_pitch_n_m), w),
+    ];
+    let iw = nalgebra::Complex::new(0.0, w);
+    let force = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+        [0, 1].map(|r| {
+            let k = |col: usize| b[r][col] + iw * (a[r][col] - model.a_inf[(r, col)]);
+            -(k(0) * vz + k(1) * q)
+        })
+    };
+    let (af, bf) = (model.added_mass(w), model.damping(w));
+    let m2 = |m: &nalgebra::DMatrix<f64>| [[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]];
+    let fit = force(m2(&af), m2(&bf));
+    let strip = force(
+        [[c.a33[0], c.a35[0]], [c.a53[0], c.a55[0]]],
+        [[c.b33[0], c.b35[0]], [c.b53[0], c.b55[0]]],
+    );
+    for k in 0..2 {
+        let (e_fit, e_strip) = (
+            (got[k] - fit[k]).norm() / fit[k].norm(),
+            (got[k] - strip[k]).norm() / strip[k].norm(),
+        );
+        eprintln!(
+            "{}: |F| {:.4e}, against the fitted model {:.3} %, against strip theory {:.2} %",
+            ["heave N", "pitch N·m"][k],
+            got[k].norm(),
+            100.0 * e_fit,
+            100.0 * e_strip
+        );
+        assert!(
+            e_fit < 0.001 && e_strip < 0.05,
+            "{k}: {e_fit:.4} {e_strip:.4}"
+        );
+    }
 }

@@ -102,8 +102,6 @@ const PLAIN = [
     () => 'Explicit wave components have no random phases, so every realisation would be the same sea: set the realisations to 1.'],
   [/the roll stays at zero: in a long-crested head or following sea/, 'heel0',
     () => 'The upright ship does not roll in a head or following sea unless something starts it (the wave can only pump a roll that is there): give an initial heel of a few degrees, or use the probability with the moment.'],
-  [/`radiation` = [^:]+: the loads export is not available with radiation memory/, 'radiation',
-    () => 'The loads by origin are not yet available with radiation memory: choose constant radiation forces to see them.'],
   [/`radiation` = [^:]+: needs radiation coefficients/, 'radiation',
     () => 'Radiation memory is fitted to the added mass and damping of strip theory: choose strip theory under Radiation and diffraction, or constant radiation forces.'],
   [/`hydrodynamics` = [^:]+: panel-code results are read from files by the command line/, 'hydro',
