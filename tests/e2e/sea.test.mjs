@@ -310,17 +310,19 @@ test('in a sea state the runs that need a regular wave wait, saying why, from a 
   }
 });
 
-test('the radiation choice: memory from a link is priced and asked about, runs with its fit, and with no radiation coefficients says what to choose', { timeout: 300000 }, async () => {
+test('the radiation choice: memory from a link is priced, runs at once with its fit, and with no radiation coefficients says what to choose', { timeout: 300000 }, async () => {
   const memory = { wave: {}, radiation: 'memory' };
   const est = hw.estimateCost('simulate', memory, null);
   const constant = hw.estimateCost('simulate', { wave: {} }, null);
-  assert.ok(est.seconds > constant.seconds + 4, `the fit is priced: ${est.seconds} s against ${constant.seconds} s`);
+  // The fit's 46 strip-theory frequencies (1.8 s priced, about 1.1 s measured natively): more
+  // than the constant case, less than the page's question (5 s in the page), so it runs.
+  assert.ok(est.seconds > constant.seconds + 1, `the fit is priced: ${est.seconds} s against ${constant.seconds} s`);
+  assert.ok(est.seconds * 1.3 < 5, `priced ${est.seconds} s: the page would ask`);
   const { page, done } = await openPage({ hash: linkOf(memory) });
-  await page.waitForSelector('#ask-run', { state: 'visible', timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Simulation done'), null, { timeout: 240000 });
+  assert.equal(await page.isVisible('#ask-run'), false, 'not asked about');
   assert.equal(await page.inputValue('#radiation'), 'memory', 'the link sets the choice');
   assert.equal(await page.isVisible('#f-radiation'), true);
-  await page.click('#ask-run-yes');
-  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Simulation done'), null, { timeout: 240000 });
   assert.match(await page.textContent('#sim-notes'), /radiation memory \(Cummins form\) for heave and pitch/);
   const sim = await page.evaluate(async () => (await import('./session.js')).session.sim);
   const direct = hw.simulate(memory);
