@@ -28,7 +28,7 @@ use serde_json::{Map, Value};
 use std::collections::{BTreeMap, HashMap};
 
 /// The commands a batch line may name (those of `docs/interface.md` that take a scenario).
-pub const COMMANDS: [&str; 11] = [
+pub const COMMANDS: [&str; 13] = [
     "hydrostatics",
     "gz",
     "heeling",
@@ -40,6 +40,8 @@ pub const COMMANDS: [&str; 11] = [
     "rao",
     "spectrum",
     "mathieu",
+    "probability",
+    "roll-stats",
 ];
 
 /// Most cases one grid line may expand into.
@@ -269,6 +271,30 @@ pub fn run_command(
         "mathieu" => {
             no_options(command, options)?;
             value(serde_json::to_value(api::mathieu(scenario, read)?))
+        }
+        // The options under the WebAssembly functions' names (`onsets`, `seeds`, `record_s`,
+        // `thresholds_deg`, `downflooding_deg`, `confidence`, `part`), checked first so an
+        // error names `options` and the field, as the command line names its flag.
+        "probability" => {
+            let r: api::ProbabilityRequest =
+                options_of(api::ProbabilityRequest::default(), options)?;
+            r.check().map_err(opt)?;
+            value(serde_json::to_value(api::probability(
+                scenario,
+                &r,
+                read,
+                &mut |_, _| {},
+            )?))
+        }
+        "roll-stats" => {
+            let r: api::RollStatsRequest = options_of(api::RollStatsRequest::default(), options)?;
+            r.check().map_err(opt)?;
+            value(serde_json::to_value(api::roll_stats(
+                scenario,
+                &r,
+                read,
+                &mut |_, _| {},
+            )?))
         }
         other => Err(Error::option(
             "command",

@@ -44,6 +44,14 @@ fn campaign() -> Vec<(String, Vec<String>)> {
     let a = wave_case(7.555, 0.25);
     let b = wave_case(7.555, 0.75);
     let c = wave_case(7.9, 0.25);
+    // A small sea for the statistics commands (20 components), with the moment and without
+    // it (an initial heel for the roll to grow from).
+    let sea = s(
+        r#"{"sea_state":{"hs_m":4,"tp_s":9,"component_count":20,"seed":3},"heeling":{"lever_m":0.3}}"#,
+    );
+    let sea0 = s(
+        r#"{"sea_state":{"hs_m":4,"tp_s":9,"component_count":20,"seed":3},"heeling":{"lever_m":0},"initial_heel_deg":3}"#,
+    );
     vec![
         (
             format!(r#"{{"id":"a","command":"simulate","scenario":{a}}}"#),
@@ -84,6 +92,18 @@ fn campaign() -> Vec<(String, Vec<String>)> {
         (
             r#"{"id":"crest","command":"sweep","options":{"from":0.5,"to":0.2}}"#.into(),
             vec![s("sweep"), s("{}"), s("--crest"), s("0.5:0.2:0.05")],
+        ),
+        (
+            format!(r#"{{"id":"p","command":"probability","scenario":{sea},"options":{{"onsets":4,"seeds":1,"record_s":60,"thresholds_deg":[20]}}}}"#),
+            vec![s("probability"), sea.clone(), s("--onsets"), s("4"), s("--seeds"), s("1"), s("--record"), s("60"), s("--threshold"), s("20")],
+        ),
+        (
+            format!(r#"{{"id":"rs","command":"roll-stats","scenario":{sea0},"options":{{"seeds":1,"record_s":120}}}}"#),
+            vec![s("roll-stats"), sea0.clone(), s("--seeds"), s("1"), s("--record"), s("120")],
+        ),
+        (
+            format!(r#"{{"id":"p-bad","command":"probability","scenario":{sea},"options":{{"onsets":0}}}}"#),
+            vec![s("probability"), sea.clone(), s("--onsets"), s("0")],
         ),
     ]
 }
@@ -154,8 +174,15 @@ fn batch_results_are_the_bytes_of_each_case_run_alone_in_input_order() {
             Err(message) => {
                 assert_eq!(v["ok"], false, "{line}");
                 let got = v["error"].as_str().unwrap();
-                // Option errors name `options` where the command line names its flag.
-                let message = message.replace("option `--crest", "option `options");
+                // Option errors name `options` where the command line names its flag
+                // (`--crest (crest.to)`, `--onsets (onsets)`).
+                let message = match message.split_once("option `--") {
+                    Some((head, rest)) => match rest.split_once(" (") {
+                        Some((_, tail)) => format!("{head}option `options ({tail}"),
+                        None => message.clone(),
+                    },
+                    None => message.clone(),
+                };
                 assert_eq!(got, message, "{}", v["id"]);
             }
         }
@@ -173,9 +200,9 @@ fn batch_results_are_the_bytes_of_each_case_run_alone_in_input_order() {
     );
     assert!(
         err.contains(&format!(
-            "{} cases ({} ran, 4 error lines)",
+            "{} cases ({} ran, 5 error lines)",
             cases.len() + 1,
-            cases.len() - 3
+            cases.len() - 4
         )),
         "{err}"
     );

@@ -9,6 +9,9 @@ import pytest
 import heelwave as hw
 from conftest import WAVE_CASE
 
+# A small sea for the statistics commands: 20 components, short records.
+SEA_CASE = {"sea_state": {"hs_m": 4, "tp_s": 9, "component_count": 20, "seed": 3}, "heeling": {"lever_m": 0.3}}
+
 
 def test_simulate_gives_the_command_lines_numbers(cli):
     code, expected, err = cli("simulate", WAVE_CASE)
@@ -32,6 +35,8 @@ def test_simulate_gives_the_command_lines_numbers(cli):
         ("sweep", WAVE_CASE, {"from": 0.2, "to": 0.6, "step": 0.2, "full": False}, ["--crest", "0.2:0.6:0.2", "--first-swing"]),
         ("coefficients", {}, {"from": 0.5, "to": 0.7, "step": 0.1}, ["--omega", "0.5:0.7:0.1"]),
         ("gz-wave", WAVE_CASE, None, []),
+        ("probability", SEA_CASE, {"onsets": 4, "seeds": 1, "record_s": 60}, ["--onsets", "4", "--seeds", "1", "--record", "60"]),
+        ("roll-stats", dict(SEA_CASE, heeling={"lever_m": 0}, initial_heel_deg=3), {"seeds": 1, "record_s": 120}, ["--seeds", "1", "--record", "120"]),
     ],
 )
 def test_every_door_gives_the_same_numbers(cli, command, scenario, options, args):
@@ -89,3 +94,27 @@ def test_a_batch_equals_its_cases_run_alone_and_a_session_shares_the_setup():
     assert s.counts() == {"files": 0, "statics": 1, "sources": 1, "coefficients": 1}
     assert [c["id"] for c in hw.expand(cases[3])] == ["g/0", "g/1"]
     assert hw.version() == hw.__version__ and "simulate" in hw.commands()
+
+
+def test_a_probability_campaign_gives_a_table_with_a_column_per_threshold():
+    import heelwave.campaign as hc
+
+    line = {
+        "id": "hs",
+        "command": "probability",
+        "scenario": SEA_CASE,
+        "options": {"onsets": 4, "seeds": 1, "record_s": 60, "thresholds_deg": [15]},
+        "grid": [{"field": "scenario.sea_state.hs_m", "values": [2, 4]}],
+    }
+    out = hw.batch([line], threads=2)
+    assert [o["ok"] for o in out] == [True, True], out
+    table = hc.to_frame(out, fields=["exceedance", "slot_s"])
+    assert list(table["scenario.sea_state.hs_m"]) == [2, 4]
+    for i, o in enumerate(out):
+        # Each case's line equals the case run alone, and each threshold is a column.
+        alone = hw.run("probability", dict(SEA_CASE, sea_state=dict(SEA_CASE["sea_state"], hs_m=[2, 4][i])), line["options"], arrays=False)
+        assert o["result"] == alone
+        for e in alone["exceedance"]:
+            for part in ("probability", "lower", "upper", "threshold_deg"):
+                assert table[f"exceedance.{e['name']}.{part}"][i] == e[part]
+    assert {"exceedance.15°.probability", "exceedance.deck edge.upper", "exceedance.40°.lower"} <= set(table.columns)

@@ -36,7 +36,9 @@ __all__ = [
     "heeling",
     "hydrostatics",
     "mathieu",
+    "probability",
     "rao",
+    "roll_stats",
     "run",
     "run_json",
     "simulate",
@@ -118,8 +120,9 @@ def run_json(command, scenario=None, options=None):
 
 def run(command, scenario=None, options=None, arrays=True):
     """Run a command (``hydrostatics``, ``gz``, ``heeling``, ``simulate``, ``sweep``,
-    ``gm-wave``, ``gz-wave``, ``coefficients``, ``rao``, ``spectrum``, ``mathieu``) and return
-    its result as a dict, arrays as NumPy arrays unless ``arrays`` is False."""
+    ``gm-wave``, ``gz-wave``, ``coefficients``, ``rao``, ``spectrum``, ``mathieu``,
+    ``probability``, ``roll-stats``) and return its result as a dict, arrays as NumPy arrays
+    unless ``arrays`` is False."""
     result = json.loads(run_json(command, scenario, options))
     return to_arrays(result) if arrays else result
 
@@ -180,6 +183,22 @@ def spectrum(scenario=None):
 def mathieu(scenario=None):
     """The Ince–Strutt chart with the ship's operating point."""
     return run("mathieu", scenario)
+
+
+def probability(scenario=None, options=None):
+    """In the scenario's ``sea_state``: the probability that the moment, switched on at a
+    random instant, rolls the ship past 30°, 40°, the deck edge, downflooding or the
+    vanishing angle, with confidence intervals; options ``onsets`` (50), ``seeds`` (2),
+    ``record_s`` (600), ``thresholds_deg`` ([]), ``downflooding_deg``, ``confidence``
+    (0.95)."""
+    return run("probability", scenario, options)
+
+
+def roll_stats(scenario=None, options=None):
+    """In the scenario's ``sea_state`` without the moment: roll maxima, their Rayleigh and
+    Weibull fits and the most probable largest roll in an hour; options ``seeds`` (1),
+    ``record_s`` (900)."""
+    return run("roll-stats", scenario, options)
 
 
 def expand(line):

@@ -68,7 +68,12 @@ def run_on_dask(client, cases, chunk_size=4):
 def to_frame(outputs, fields=None):
     """A pandas table of output dicts: one row per case, with ``id``, ``command``, ``ok``,
     ``error``, a column per ``set`` label (named by its field, e.g.
-    ``scenario.loading.kg_m``), and the result's scalar fields (or only ``fields``)."""
+    ``scenario.loading.kg_m``), and the result's scalar fields (or only ``fields``).
+
+    A ``probability`` result's thresholds become columns too (with ``fields``, when
+    ``exceedance`` is among them): ``exceedance.NAME.probability``, ``.lower``, ``.upper``
+    and ``.threshold_deg``, NAME the threshold's name (``30°``, ``40°``, ``deck edge``,
+    ``downflooding``, ``vanishing`` or a given angle)."""
     import pandas as pd
 
     rows = []
@@ -82,6 +87,10 @@ def to_frame(outputs, fields=None):
                 continue
             if v is None or isinstance(v, (bool, int, float, str)):
                 row[k] = v
+            elif k == "exceedance" and isinstance(v, list):
+                for e in v:
+                    for part in ("probability", "lower", "upper", "threshold_deg"):
+                        row[f"exceedance.{e['name']}.{part}"] = e.get(part)
         rows.append(row)
     return pd.DataFrame(rows)
 
