@@ -97,6 +97,7 @@ pub fn heeling_in(
     };
     let m = simulation::moment_of(&inputs, &st)?;
     Ok(HeelingOut {
+        lever_curve: crate::outputs::LeverCurveOut::of(|phi| m.lever_at(phi)),
         heeling: m.heeling,
         gm_m: st.gm,
         vanishing_angle_deg: st.vanishing.map(f64::to_degrees),

@@ -43,6 +43,47 @@ pub struct HeelingOut {
     /// Where the moment comes from, in words: a cause, a lever as given, or the study mode
     /// that sizes the lever for a dynamic angle on this loading (and says so).
     pub moment_cause: String,
+    /// The heeling lever against heel, as the statics and the time domain take it.
+    pub lever_curve: LeverCurveOut,
+}
+
+/// The heeling lever against heel: constant for a lever or moment as given, l cos φ for a
+/// weight moved across (a crowd, a crane's load), plus ΔKG sin φ where a lift raises G.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LeverCurveOut {
+    /// Heel (deg, signed as the roll: positive to starboard), −180° to 180° by 1°.
+    pub heel_deg: Vec<f64>,
+    /// The lever at that heel (m, positive heeling to starboard); the moment is Δ g times it.
+    pub lever_m: Vec<f64>,
+}
+
+impl LeverCurveOut {
+    /// The curve of `lever` (m, at heel φ rad) on the output's grid.
+    pub fn of(lever: impl Fn(f64) -> f64) -> Self {
+        let heel_deg: Vec<f64> = (-180..=180).map(f64::from).collect();
+        let lever_m = heel_deg.iter().map(|d| lever(d.to_radians())).collect();
+        LeverCurveOut { heel_deg, lever_m }
+    }
+
+    /// The lever (m) at heel `deg` (deg), linear between the grid's points, held at its ends;
+    /// `None` for an empty curve.
+    pub fn at(&self, deg: f64) -> Option<f64> {
+        let (h, l) = (&self.heel_deg, &self.lever_m);
+        let n = h.len().min(l.len());
+        if n == 0 {
+            return None;
+        }
+        if deg <= h[0] || n == 1 {
+            return Some(l[0]);
+        }
+        if deg >= h[n - 1] {
+            return Some(l[n - 1]);
+        }
+        let k = h[..n].partition_point(|&x| x <= deg).clamp(1, n - 1);
+        let t = (deg - h[k - 1]) / (h[k] - h[k - 1]);
+        Some(l[k - 1] + t * (l[k] - l[k - 1]))
+    }
 }
 
 /// Integrator statistics in the output.

@@ -525,6 +525,15 @@ pub struct CaseMoment {
     pub words: String,
 }
 
+impl CaseMoment {
+    /// The lever (m) at heel `phi` (rad): constant + cos φ + sin φ terms, the rise of G
+    /// included (the lever the statics and the equations of motion take).
+    pub fn lever_at(&self, phi: f64) -> f64 {
+        let [c, a, b] = self.terms;
+        c + a * phi.cos() + b * phi.sin()
+    }
+}
+
 /// The heeling moment of `inputs` on the still-water stability `st` (what `heeling` shows
 /// and a case runs).
 pub fn moment_of(inputs: &Inputs, st: &Stability) -> Result<CaseMoment> {

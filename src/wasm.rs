@@ -607,7 +607,8 @@ pub fn draw_wave_profile(
 }
 
 /// `drawGzStyled(canvasId, gz, heeling, scale)`: `drawGz` with the page's sizing and the
-/// legend below the plot.
+/// legend below the plot; with `heeling()`'s `lever_curve` the lever is drawn as it varies
+/// with heel.
 #[wasm_bindgen(js_name = drawGzStyled)]
 pub fn draw_gz_styled(
     canvas_id: &str,
@@ -616,15 +617,24 @@ pub fn draw_gz_styled(
     scale: Option<f64>,
 ) -> Result<(), JsValue> {
     let gz: crate::hydrostatics::GzCurve = chart_input(gz, "gz")?;
-    let h: Option<crate::hydrostatics::Heeling> = if heeling.is_undefined() || heeling.is_null() {
+    // `heeling()`'s output: the lever and its angles, and its `lever_curve` when there.
+    #[derive(serde::Deserialize)]
+    struct HeelingInput {
+        #[serde(flatten)]
+        heeling: crate::hydrostatics::Heeling,
+        #[serde(default)]
+        lever_curve: Option<crate::outputs::LeverCurveOut>,
+    }
+    let h: Option<HeelingInput> = if heeling.is_undefined() || heeling.is_null() {
         None
     } else {
         Some(chart_input(heeling, "heeling")?)
     };
-    crate::plot::draw_gz_styled(
+    crate::plot::draw_gz_with_lever(
         &canvas_area(canvas_id)?,
         &gz,
-        h.as_ref(),
+        h.as_ref().map(|h| &h.heeling),
+        h.as_ref().and_then(|h| h.lever_curve.as_ref()),
         &chart_style(scale),
     )
     .map_err(js_error)

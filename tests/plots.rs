@@ -451,3 +451,103 @@ fn roll_maxima_chart_draws_the_fitted_rayleigh_and_weibull_exceedance() {
         );
     }
 }
+
+/// A weight moved across heels with the lever w d cos φ/Δ: `heeling` exports that curve
+/// (checked against the formula, Δ the resolved ship's mass), the GZ chart draws it and its
+/// work ∫l dφ = (w d/Δ) sin φ, computed here, and a shift to port is drawn mirrored with the
+/// same picture; a lever as given stays the flat line and the work l φ.
+#[test]
+fn gz_chart_draws_a_weight_shifts_lever_as_it_varies_with_heel() {
+    let (w, d) = (150.0, 8.0);
+    let json = |d: f64| {
+        format!(
+            r#"{{"heeling":{{"cause":{{"kind":"weight_shift","weight_t":{w},"transverse_m":{d}}}}}}}"#
+        )
+    };
+    let sc = scenario(&json(d));
+    let mass = heelwave::resolve::resolve(&sc, None).unwrap().ship.mass;
+    let l0 = w * 1000.0 * d / mass;
+    let h = api::heeling(&sc, None).unwrap();
+    assert!((h.heeling.lever_m - l0).abs() < 1e-12 * l0);
+    let c = &h.lever_curve;
+    assert_eq!(c.heel_deg.len(), 361);
+    for (deg, l) in c.heel_deg.iter().zip(&c.lever_m) {
+        let expect = l0 * deg.to_radians().cos();
+        assert!((l - expect).abs() < 1e-12 * l0, "{deg}°: {l} vs {expect}");
+    }
+    let xmax = 80.0;
+    let drawn = plot::drawn_lever(&h.heeling, Some(c), xmax);
+    assert!(drawn.varies && drawn.side == 1.0);
+    for (&(deg, l), &(deg_w, work)) in drawn.lever.iter().zip(&drawn.work) {
+        assert_eq!(deg, deg_w);
+        let r = deg.to_radians();
+        // Linear between the curve's 1° points: within l0 (1°)²/8 of the cosine.
+        assert!(
+            (l - l0 * r.cos()).abs() < l0 * 0.0175f64.powi(2) / 8.0 + 1e-12,
+            "{deg}°"
+        );
+        // The trapezoid rule on 0.5° of a chord-interpolated cosine: within 1e-4 of l0.
+        assert!(
+            (work - l0 * r.sin()).abs() < 1e-4 * l0,
+            "{deg}°: {work} vs {}",
+            l0 * r.sin()
+        );
+    }
+    // To port: the mirror image, angles as magnitudes.
+    let port = api::heeling(&scenario(&json(-d)), None).unwrap();
+    let mirrored = plot::drawn_lever(&port.heeling, Some(&port.lever_curve), xmax);
+    assert_eq!(mirrored.side, -1.0);
+    for (a, b) in mirrored.lever.iter().zip(&drawn.lever) {
+        assert!((a.1 - b.1).abs() < 1e-12 * l0 && a.0 == b.0);
+    }
+    let gz = api::gz(
+        &sc,
+        &GzRequest {
+            heel_max_deg: xmax,
+            heel_step_deg: 2.0,
+        },
+        None,
+    )
+    .unwrap();
+    let svg_of = |h: &api::HeelingOut, name: &str| {
+        svg(name, |a| {
+            plot::draw_gz_with_lever(
+                a,
+                &gz,
+                Some(&h.heeling),
+                Some(&h.lever_curve),
+                &Style::default(),
+            )
+            .unwrap()
+        })
+    };
+    assert_has(
+        &svg_of(&h, "gz_weight_shift"),
+        &[
+            &format!("heeling lever l(φ), {l0:.3} m upright"),
+            "work of the heeling moment, ∫l dφ",
+        ],
+    );
+    assert_has(
+        &svg_of(&port, "gz_weight_shift_port"),
+        &[&format!(
+            "heeling lever l(φ), {:.3} m upright (to port, drawn mirrored)",
+            -l0
+        )],
+    );
+    // A lever as given: flat, the work l φ, the old words.
+    let flat = api::heeling(&scenario(r#"{"heeling":{"lever_m":0.3}}"#), None).unwrap();
+    let f = plot::drawn_lever(&flat.heeling, Some(&flat.lever_curve), xmax);
+    assert!(!f.varies);
+    assert!(f
+        .work
+        .iter()
+        .all(|&(deg, w)| (w - 0.3 * deg.to_radians()).abs() < 1e-12));
+    assert_has(
+        &svg_of(&flat, "gz_flat"),
+        &[
+            "heeling lever = 0.300 m",
+            "work of the heeling moment, lever × φ",
+        ],
+    );
+}

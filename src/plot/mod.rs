@@ -18,7 +18,7 @@ pub mod sweep;
 pub use data::SweepRun;
 pub use profile::{draw_wave_profile, hull_outline, HullOutline};
 pub use roll::{draw_motions, draw_roll};
-pub use stability::draw_gz_styled;
+pub use stability::{draw_gz_styled, draw_gz_with_lever, drawn_lever, DrawnLever};
 pub use style::Style;
 pub use sweep::draw_sweep;
 
