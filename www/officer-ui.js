@@ -305,17 +305,25 @@ export function drawCriteriaGz(c) {
   }
   ctx.stroke();
   ctx.restore();
+  // The cause's lever: the core's curve (1° points, signed heel), drawn from upright.
   const cl = c.causeLever;
-  if (cl && Number.isFinite(cl.lever_m)) {
+  const leverAt = (p) => {
+    const i = cl.heel_deg.findIndex((h) => h >= p);
+    if (i <= 0) return cl.lever_m[Math.max(i, 0)];
+    const t = (p - cl.heel_deg[i - 1]) / (cl.heel_deg[i] - cl.heel_deg[i - 1]);
+    return cl.lever_m[i - 1] + t * (cl.lever_m[i] - cl.lever_m[i - 1]);
+  };
+  if (cl && cl.lever_m.every(Number.isFinite)) {
+    const p0 = Math.max(0, xmin);
+    const varies = Math.max(...cl.lever_m) - Math.min(...cl.lever_m) > 1e-4;
     ctx.save(); ctx.beginPath(); ctx.rect(L, T, W - L - R, H - T - B); ctx.clip();
     ctx.strokeStyle = '#1b7f3b'; ctx.lineWidth = 1.8; ctx.setLineDash([7, 4]); ctx.beginPath();
-    for (let p = Math.max(0, xmin); p <= xmax; p += 1) {
-      const l = cl.lever_m * (cl.cos ? Math.cos((p * Math.PI) / 180) : 1);
-      if (p === Math.max(0, xmin)) ctx.moveTo(X(p), Y(l)); else ctx.lineTo(X(p), Y(l));
+    for (let p = p0; p <= xmax; p += 1) {
+      if (p === p0) ctx.moveTo(X(p), Y(leverAt(p))); else ctx.lineTo(X(p), Y(leverAt(p)));
     }
     ctx.stroke(); ctx.setLineDash([]); ctx.restore();
     ctx.fillStyle = '#1b7f3b'; ctx.font = '11px sans-serif'; ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
-    ctx.fillText(cl.cos ? 'heeling lever l₀·cos φ' : 'heeling lever', X(Math.max(0, xmin)) + 4, Y(cl.lever_m) - 2);
+    ctx.fillText(varies ? 'heeling lever l(φ)' : 'heeling lever', X(p0) + 4, Y(leverAt(p0)) - 2);
     marks.push('cause-lever');
   }
   if (geo) {

@@ -180,12 +180,12 @@ async function runCriteria(f, seq) {
   try {
     const c = await staticsEngine().call('criteria', { scenario: f.scenario });
     if (seq !== staticsSeq) return;
-    // The heeling lever of the form's cause over heel, for the criteria's GZ chart: l(0) of
-    // the statics, times cos φ for a weight moved across (docs/interface.md heeling.cause.kind).
+    // The heeling lever of the form's cause over heel, for the criteria's GZ chart: the
+    // core's curve (`heeling()`'s lever_curve: l cos φ for a weight moved across, the rise of
+    // G of a lift included); the wind's levers are the chart's own lw1 and lw2.
     const kind = f.scenario.heeling?.cause?.kind;
-    const l0 = session.statics?.heeling?.lever_m;
-    c.causeLever = l0 == null || kind === 'wind' ? null
-      : { lever_m: l0, cos: ['weight_shift', 'crane_lift', 'crowding'].includes(kind) };
+    const curve = session.statics?.heeling?.lever_curve;
+    c.causeLever = !curve?.heel_deg?.length || kind === 'wind' ? null : curve;
     session.criteria = c;
     session.criteriaCase = f.scenario;
     showCriteria(c);
