@@ -30,6 +30,7 @@ import { buildOfficerFields, seedDimensions, forgetHullFields, DIMENSIONS, redra
 import { buildSeaFields } from './sea-ui.js';
 import { setCommandSeas } from './sea-needs.js';
 import { setupProbability, showOptions, probabilityCaption } from './probability.js';
+import { setupWeatherTimeDomain } from './weather-td.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -315,6 +316,7 @@ async function main() {
   const r = restore();
   const notes = [...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })];
   if (notes.length) showNotice(notes);
+  setupWeatherTimeDomain();
   setupProbability({
     module: session.module,
     currentCase: () => { const f = currentCase(); f.errors = f.errors.filter(([id]) => !id.startsWith('sweep-')); return f; },

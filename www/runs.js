@@ -15,6 +15,7 @@ import {
 } from './results.js';
 import * as charts from './charts.js';
 import { showCriteria } from './officer-ui.js';
+import { offerWeatherTimeDomain } from './weather-td.js';
 import { GROUPS, fieldId } from './officer.js';
 
 const $ = (id) => document.getElementById(id);
@@ -189,12 +190,14 @@ async function runCriteria(f, seq) {
     session.criteria = c;
     session.criteriaCase = f.scenario;
     showCriteria(c);
+    offerWeatherTimeDomain(c);
     if (session.sim) showRollBanner(session.sim);
   } catch (e) {
     if (e instanceof Cancelled || seq !== staticsSeq) return;
     session.criteria = null;
     const msg = message(e);
     showCriteria(null, { error: explain(msg).text });
+    offerWeatherTimeDomain(null);
     showCoreError(msg, 'field');
   }
 }

@@ -64,6 +64,8 @@ const jobs = {
   },
   // The stability rules' verdicts on the loading (officer-ui.js's criteria card).
   criteria: (m) => hw.criteria(m.scenario, { time_domain: false }),
+  // The weather criterion's gust in the time domain (weather-td.js).
+  criteriaTimeDomain: (m) => hw.criteria(m.scenario, { time_domain: true }),
   // An imported mesh against its time-domain mesh at the same loading (runs.js compareMeshes).
   meshComparison: (m) => hw.meshComparison(m.scenario),
   // What a command would cost, without running it (asked before a case the visitor did not start).

@@ -170,6 +170,44 @@ test('the GZ chart of the criteria shows areas a and b, φ0, φ1, φ2, 30° and 
   await done();
 });
 
+test('the weather criterion in the time domain: offered with the windage, runs the gust, the core\'s numbers; cleared when the loading changes', { timeout: 240000 }, async () => {
+  for (const [name, viewport] of [['desktop', { width: 1366, height: 900 }], ['phone', { width: 390, height: 844 }]]) {
+    const { page, done } = await openPage({ viewport });
+    await waitStatus(page, 'Simulation done');
+    await waitVerdict(page);
+    assert.equal(await page.isVisible('#weather-td'), false, 'not offered without the windage');
+    const seq = await verdictSeq(page);
+    await page.fill('#criteria-windage-area-m2', '1800');
+    await page.fill('#criteria-windage-height-m', '7');
+    await waitVerdict(page, seq);
+    await page.waitForSelector('#weather-td', { state: 'visible', timeout: 10000 });
+    await page.click('#run-weather-td');
+    await page.waitForFunction(() => /^(Done|Could not|Cancelled)/.test(document.getElementById('weather-td-status').textContent), null, { timeout: 180000 });
+    assert.match(await page.textContent('#weather-td-status'), /^Done in/);
+    const core = hw.criteria(scenarioOf(page.url()), { time_domain: true }).weather_time_domain;
+    const boxes = await page.$$eval('#weather-td-numbers > div', (ds) => ds.map((d) => [d.querySelector('dt').textContent, d.querySelector('dd').textContent]));
+    const box = (label) => boxes.find(([l]) => l.startsWith(label))?.[1] ?? '';
+    assert.ok(box('Energy balance').startsWith(core.area_balance_angle_deg.toFixed(1)), `${box('Energy balance')} vs ${core.area_balance_angle_deg}`);
+    const sw = core.still_water;
+    assert.ok(box('First swing after the gust, in still water').startsWith(sw.capsized ? 'capsizes' : sw.dynamic_angle_deg.toFixed(1)), JSON.stringify(boxes));
+    assert.ok(box('Largest roll after the gust, in still water').startsWith(sw.max_roll_deg.toFixed(1)));
+    // The default case has the paper's wave: the gust also runs in it.
+    const wv = core.wave;
+    assert.ok(wv, 'the default case has a wave');
+    assert.ok(box('First swing after the gust, in the wave').startsWith(wv.capsized ? 'capsizes' : wv.dynamic_angle_deg.toFixed(1)), JSON.stringify(boxes));
+    const notes = await page.textContent('#weather-td-notes');
+    assert.match(notes, /In still water/);
+    assert.match(notes, /In the wave/);
+    await page.locator('#weather-td').screenshot({ path: path.join(shots, `officer-weather-td-${name}.png`) });
+    // Another loading: the answer of the old one goes.
+    const seq2 = await verdictSeq(page);
+    await page.fill('#criteria-windage-area-m2', '2400');
+    await waitVerdict(page, seq2);
+    assert.equal(await page.$$eval('#weather-td-numbers > div', (ds) => ds.length), 0);
+    await done();
+  }
+});
+
 test('a hull from its dimensions runs', { timeout: 240000 }, async () => {
   const { page, done } = await openPage();
   await waitStatus(page, 'Simulation done');
