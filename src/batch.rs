@@ -10,8 +10,8 @@
 //! at a time ahead of the oldest unfinished one, and the output is written in input order as
 //! soon as the next line is ready, so the output bytes do not depend on the number of
 //! threads or on timing. Cases with the same hull and loading share their set-up (statics,
-//! coefficient source, coefficients at each encounter frequency; `setup::SharedSetup`), and
-//! each file is read once per batch.
+//! coefficient source, coefficients at each encounter frequency, the radiation-memory fit;
+//! `setup::SharedSetup`), and each file is read once per batch.
 //!
 //! This module holds no I/O: the caller gives the input lines and a sink for the output
 //! lines (the CLI reads standard input or a file and writes standard output).

@@ -84,12 +84,22 @@ pub struct HeavePitchMemory {
     pub hydro: Coefficients,
 }
 
-impl HeavePitchMemory {
-    /// Fit the memory of `ship` from `source`, for a run at `speed` (m/s) whose constant
-    /// coefficients `constant` (at its encounter frequency) are those of
-    /// `hydro_source::time_domain`. The fit is of zero-speed coefficients, which do not
-    /// depend on the heading.
-    pub fn new(ship: &Ship, source: &Source, constant: &Coefficients, speed: f64) -> Result<Self> {
+/// The part of the memory that depends on the ship and its coefficient source only: the fit
+/// to the zero-speed table (not on the speed, the heading or the wave), what a campaign's
+/// shared set-up keeps once per ship and source (`setup::Setup::memory_fit`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ZeroSpeedMemory {
+    /// The fit (the model in SI, its errors over the table).
+    pub fit: MemoryFit,
+    /// The table's band (rad/s).
+    pub band: (f64, f64),
+}
+
+impl ZeroSpeedMemory {
+    /// Fit the heave–pitch memory of `ship` to the zero-speed coefficients of `source` on
+    /// the table's frequencies ([`TABLE_FREQUENCIES`] over [`TABLE_BAND`] for strip theory,
+    /// the files' own for a panel code).
+    pub fn new(ship: &Ship, source: &Source) -> Result<Self> {
         let omega = table_frequencies(ship, source)?;
         let mut added_mass = Vec::with_capacity(omega.len());
         let mut damping = Vec::with_capacity(omega.len());
@@ -105,6 +115,36 @@ impl HeavePitchMemory {
             damping,
         };
         let fit = MemoryFit::fit(&data, &FitOptions::default())?;
+        Ok(ZeroSpeedMemory { fit, band })
+    }
+}
+
+impl HeavePitchMemory {
+    /// Fit the memory of `ship` from `source`, for a run at `speed` (m/s) whose constant
+    /// coefficients `constant` (at its encounter frequency) are those of
+    /// `hydro_source::time_domain`. The fit is of zero-speed coefficients, which do not
+    /// depend on the heading.
+    pub fn new(ship: &Ship, source: &Source, constant: &Coefficients, speed: f64) -> Result<Self> {
+        Self::from_fit(
+            &ZeroSpeedMemory::new(ship, source)?,
+            ship,
+            source,
+            constant,
+            speed,
+        )
+    }
+
+    /// [`HeavePitchMemory::new`] from the zero-speed fit `zero` of `ship` and `source` made
+    /// already ([`ZeroSpeedMemory::new`]): the case's own part (the speed parts of the
+    /// damping at its encounter frequency, the scaling of the states).
+    pub fn from_fit(
+        zero: &ZeroSpeedMemory,
+        ship: &Ship,
+        source: &Source,
+        constant: &Coefficients,
+        speed: f64,
+    ) -> Result<Self> {
+        let ZeroSpeedMemory { fit, band } = zero.clone();
         let mass = ship.mass;
         let mut scaled = fit.model.clone();
         let s = mass.sqrt();

@@ -2,8 +2,11 @@
 //! between the cases of a campaign: the still-water statics (upright equilibrium, GZ curve,
 //! vanishing angle: [`hydrostatics::stability`]), the source of the radiation and diffraction
 //! coefficients (strip theory's sections with their per-frequency cache, or the panel-code
-//! files read once) and the constant coefficients at the case's encounter frequency
-//! ([`hydro_source::time_domain_from`]).
+//! files read once), the constant coefficients at the case's encounter frequency
+//! ([`hydro_source::time_domain_from`]) and, for `radiation: memory`, the fit of the
+//! heave–pitch memory to the zero-speed coefficients ([`ZeroSpeedMemory`]). The same source
+//! serves the constant coefficients, an irregular sea's diffraction at its components'
+//! frequencies and the memory's table.
 //!
 //! [`Setup`] is what [`Case::with_setup`](crate::simulation::Case::with_setup) asks for them:
 //! [`Fresh`] computes them every time (a single command), [`Keyed`] takes them from a
@@ -15,16 +18,23 @@
 //! Keys (`SharedSetup::key`): the statics and the coefficient source are keyed on the
 //! scenario's `hull`, `mesh`, `loading` and `water` (everything [`Ship`] is resolved from),
 //! the source also on `hydrodynamics`; the time-domain coefficients besides on the wave
-//! frequency and heading (bit patterns of the resolved radians) and the speed. Files named by
+//! frequency and heading (bit patterns of the resolved radians) and the speed; the memory fit
+//! under the source's key (ship and `hydrodynamics`) alone: it is of zero-speed coefficients
+//! on a table fixed by the ship and the source, so the speed, the heading, the wave or sea
+//! and the moment do not enter it. What does depend on the case (the speed parts of the
+//! damping at its encounter frequency, the scaling of the memory states:
+//! [`HeavePitchMemory::from_fit`](crate::radiation::HeavePitchMemory::from_fit)) is made per
+//! case from the cached fit. Files named by
 //! a scenario (a hull file, panel-code results) are read once per [`SharedSetup`]: a campaign
 //! sees one snapshot of them. At most [`SharedSetup::CAPACITY`] entries of each kind are
 //! kept; beyond that the oldest are dropped (they are recomputed if needed again).
 //! Depends on: `hydrostatics`, `hydro_source`, `hydrodynamics` (the coefficient types),
-//! `scenario` (the key), `ship`, `waves`, `error`.
+//! `radiation` (the memory fit), `scenario` (the key), `ship`, `waves`, `error`.
 
 use crate::hydro_source::{self, Hydrodynamics, Source};
 use crate::hydrodynamics::{Coefficients, Stiffness};
 use crate::hydrostatics::{self, Stability};
+use crate::radiation::ZeroSpeedMemory;
 use crate::scenario::Scenario;
 use crate::ship::Ship;
 use crate::waves::RegularWave;
@@ -46,6 +56,17 @@ pub trait Setup {
         wave: Option<&RegularWave>,
         speed: f64,
     ) -> Result<(Coefficients, Stiffness)>;
+    /// The coefficient source of `choice` for `ship` (`None` for `hydrodynamics: none`), the
+    /// one [`Setup::time_domain`] takes its coefficients from.
+    fn source(&self, ship: &Ship, choice: &Hydrodynamics) -> Result<Option<Arc<Source>>>;
+    /// The radiation memory's fit to the zero-speed coefficients of `source`, the source
+    /// [`Setup::source`] gave for `ship` and `choice`.
+    fn memory_fit(
+        &self,
+        ship: &Ship,
+        choice: &Hydrodynamics,
+        source: &Source,
+    ) -> Result<Arc<ZeroSpeedMemory>>;
 }
 
 /// The set-up computed for the one case that asks (what every single command does).
@@ -64,6 +85,19 @@ impl Setup for Fresh {
         speed: f64,
     ) -> Result<(Coefficients, Stiffness)> {
         hydro_source::time_domain(ship, choice, wave, speed)
+    }
+
+    fn source(&self, ship: &Ship, choice: &Hydrodynamics) -> Result<Option<Arc<Source>>> {
+        Ok(Source::new(ship, choice)?.map(Arc::new))
+    }
+
+    fn memory_fit(
+        &self,
+        ship: &Ship,
+        _choice: &Hydrodynamics,
+        source: &Source,
+    ) -> Result<Arc<ZeroSpeedMemory>> {
+        ZeroSpeedMemory::new(ship, source).map(Arc::new)
     }
 }
 
@@ -128,6 +162,7 @@ pub struct SharedSetup {
     statics: OnceMap<String, Result<Stability>>,
     sources: OnceMap<String, Result<Option<Arc<Source>>>>,
     coefficients: OnceMap<(String, [u64; 3]), Result<TimeDomain>>,
+    memory_fits: OnceMap<String, Result<Arc<ZeroSpeedMemory>>>,
 }
 
 /// How many entries a [`SharedSetup`] holds of each kind.
@@ -141,6 +176,8 @@ pub struct SetupCounts {
     pub sources: usize,
     /// Time-domain coefficient sets (one per ship, source, wave frequency, heading, speed).
     pub coefficients: usize,
+    /// Radiation-memory fits (one per ship and source: `radiation: memory`).
+    pub memory_fits: usize,
 }
 
 impl Default for SharedSetup {
@@ -150,9 +187,10 @@ impl Default for SharedSetup {
 }
 
 impl SharedSetup {
-    /// Most entries kept of each kind (ships, sources, coefficient sets, files). A statics
-    /// entry is a few hundred kB at most (the GZ spline and 180 poses), a strip source the
-    /// 25 sections with their per-frequency 2D solutions.
+    /// Most entries kept of each kind (ships, sources, coefficient sets, memory fits, files).
+    /// A statics entry is a few hundred kB at most (the GZ spline and 180 poses), a strip
+    /// source the 25 sections with their per-frequency 2D solutions, a memory fit a few
+    /// kB.
     pub const CAPACITY: usize = 256;
 
     /// An empty cache.
@@ -162,6 +200,7 @@ impl SharedSetup {
             statics: OnceMap::new(Self::CAPACITY),
             sources: OnceMap::new(Self::CAPACITY),
             coefficients: OnceMap::new(Self::CAPACITY),
+            memory_fits: OnceMap::new(Self::CAPACITY),
         }
     }
 
@@ -200,6 +239,7 @@ impl SharedSetup {
             statics: self.statics.len(),
             sources: self.sources.len(),
             coefficients: self.coefficients.len(),
+            memory_fits: self.memory_fits.len(),
         }
     }
 }
@@ -208,6 +248,13 @@ impl SharedSetup {
 pub struct Keyed<'a> {
     cache: &'a SharedSetup,
     ship: String,
+}
+
+impl Keyed<'_> {
+    /// The key of the coefficient source of `choice` for this ship.
+    fn source_key(&self, choice: &Hydrodynamics) -> String {
+        format!("{}|{}", self.ship, choice.as_str())
+    }
 }
 
 impl Setup for Keyed<'_> {
@@ -224,7 +271,7 @@ impl Setup for Keyed<'_> {
         wave: Option<&RegularWave>,
         speed: f64,
     ) -> Result<(Coefficients, Stiffness)> {
-        let source_key = format!("{}|{}", self.ship, choice.as_str());
+        let source_key = self.source_key(choice);
         let condition = match wave {
             Some(w) => [w.omega.to_bits(), w.heading.to_bits(), speed.to_bits()],
             // Still water: the coefficients are taken at the natural roll frequency at zero
@@ -234,12 +281,26 @@ impl Setup for Keyed<'_> {
         };
         self.cache
             .coefficients
-            .get_or(&(source_key.clone(), condition), || {
-                let source = self
-                    .cache
-                    .sources
-                    .get_or(&source_key, || Ok(Source::new(ship, choice)?.map(Arc::new)))?;
+            .get_or(&(source_key, condition), || {
+                let source = self.source(ship, choice)?;
                 hydro_source::time_domain_from(ship, source.as_deref(), wave, speed)
             })
+    }
+
+    fn source(&self, ship: &Ship, choice: &Hydrodynamics) -> Result<Option<Arc<Source>>> {
+        self.cache
+            .sources
+            .get_or(&self.source_key(choice), || Fresh.source(ship, choice))
+    }
+
+    fn memory_fit(
+        &self,
+        ship: &Ship,
+        choice: &Hydrodynamics,
+        source: &Source,
+    ) -> Result<Arc<ZeroSpeedMemory>> {
+        self.cache.memory_fits.get_or(&self.source_key(choice), || {
+            Fresh.memory_fit(ship, choice, source)
+        })
     }
 }

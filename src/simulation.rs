@@ -159,9 +159,9 @@ impl Case {
         Case::with_setup(inputs, &crate::setup::Fresh)
     }
 
-    /// [`Case::new`] with the still-water statics and the coefficients taken from `setup`
-    /// (a campaign's shared set-up, `setup::Keyed`), in the same order and with the same
-    /// checks.
+    /// [`Case::new`] with the still-water statics, the coefficients, the coefficient source
+    /// and the radiation-memory fit taken from `setup` (a campaign's shared set-up,
+    /// `setup::Keyed`), in the same order and with the same checks.
     pub fn with_setup(inputs: &Inputs, setup: &dyn crate::setup::Setup) -> Result<Case> {
         let ship = inputs.ship.clone();
         let mut notes = inputs.notes.clone();
@@ -191,10 +191,11 @@ impl Case {
             coefficient_wave.as_ref(),
             speed,
         )?;
-        // The coefficient source of the sea's diffraction and the memory's table, built once
-        // for both (its sections and their solutions are shared).
+        // The coefficient source of the sea's diffraction and the memory's table: the one the
+        // constant coefficients came from (its sections and their solutions are shared; in a
+        // campaign, between its cases too).
         let source = if inputs.sea.is_some() || inputs.radiation == Radiation::Memory {
-            crate::hydro_source::Source::new(&ship, &inputs.hydrodynamics)?
+            setup.source(&ship, &inputs.hydrodynamics)?
         } else {
             None
         };
@@ -245,7 +246,10 @@ impl Case {
                             "needs radiation coefficients: hydrodynamics strip or a panel-code path, not none",
                         )
                     })?;
-                let m = HeavePitchMemory::new(&ship, source, &hydro, speed)?;
+                // The fit to the zero-speed table is the ship's and the source's (shared in a
+                // campaign); the speed parts of the damping are this case's.
+                let zero = setup.memory_fit(&ship, &inputs.hydrodynamics, source)?;
+                let m = HeavePitchMemory::from_fit(&zero, &ship, source, &hydro, speed)?;
                 notes.push(m.summary());
                 Some(std::sync::Arc::new(m))
             }

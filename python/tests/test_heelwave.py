@@ -86,6 +86,6 @@ def test_a_batch_equals_its_cases_run_alone_and_a_session_shares_the_setup():
     second = s.run("simulate", cases[1]["scenario"], arrays=False)
     assert (first, second) == (out[0]["result"], out[1]["result"])
     # One ship: one set of statics, one source, one set of coefficients for one wave.
-    assert s.counts() == {"files": 0, "statics": 1, "sources": 1, "coefficients": 1}
+    assert s.counts() == {"files": 0, "statics": 1, "sources": 1, "coefficients": 1, "memory_fits": 0}
     assert [c["id"] for c in hw.expand(cases[3])] == ["g/0", "g/1"]
     assert hw.version() == hw.__version__ and "simulate" in hw.commands()

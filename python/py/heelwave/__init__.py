@@ -222,5 +222,5 @@ class Session:
 
     def counts(self):
         """How many set-up entries the session holds (files, statics, sources,
-        coefficients)."""
+        coefficients, memory_fits)."""
         return json.loads(self._native.counts())
