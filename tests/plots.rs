@@ -451,3 +451,49 @@ fn roll_maxima_chart_draws_the_fitted_rayleigh_and_weibull_exceedance() {
         );
     }
 }
+
+/// The texts of a chart's `<text>` elements, in order.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
+}
+
+/// The log probability axis of the sea charts labels every decade down to its floor, the
+/// lowest tick included (the exceedance chart of 99 samples: floor 1e-3; the roll-maxima
+/// chart of the made-up statistics: floor 1e-4).
+#[test]
+fn the_log_probability_axis_labels_its_lowest_decade() {
+    use heelwave::plot::sea_charts::{draw_exceedance, draw_roll_maxima_mapped};
+    let r = roll_stats_out();
+    let s = svg("roll_maxima_axis", |a| {
+        draw_roll_maxima_mapped(a, &r, &Style::default()).unwrap();
+    });
+    let t = texts(&s);
+    for label in ["1", "0.1", "0.01", "1e-3", "1e-4"] {
+        assert!(
+            t.iter().any(|x| x == label),
+            "roll maxima: no label {label:?} in {t:?}"
+        );
+    }
+    let p = heelwave::outputs::ProbabilityOut {
+        dynamic_angle_deg: (0..99).map(|i| 20.0 + 0.1 * i as f64).collect(),
+        exceedance_curve_deg: (0..99).map(|i| 20.0 + 0.1 * i as f64).collect(),
+        exceedance_curve_probability: (0..99).map(|i| 1.0 - (i + 1) as f64 / 100.0).collect(),
+        ..Default::default()
+    };
+    let s = svg("exceedance_axis", |a| {
+        draw_exceedance(a, &p, &Style::default()).unwrap()
+    });
+    let t = texts(&s);
+    for label in ["1", "0.1", "0.01", "1e-3"] {
+        assert!(
+            t.iter().any(|x| x == label),
+            "exceedance: no label {label:?} in {t:?}"
+        );
+    }
+}

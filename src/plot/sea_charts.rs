@@ -239,8 +239,24 @@ fn p_label(v: &f64) -> String {
 }
 
 /// The axes of a chart of exceedance probabilities: `x` linear, P on a log scale from
-/// `floor` to 1.
-type LogP = Cartesian2d<plotters::coord::types::RangedCoordf64, LogCoord<f64>>;
+/// `floor` to 1, its ticks at the decades (labelled) and their multiples 2 to 9 (grid).
+type LogP = Cartesian2d<
+    plotters::coord::types::RangedCoordf64,
+    plotters::coord::combinators::WithKeyPoints<LogCoord<f64>>,
+>;
+
+/// The decades from `floor` (a decade) to 1 and the multiples 2–9 of each below 1. Given
+/// explicitly: plotters' own log key points start above the range's lower end when that
+/// end is a decade computed in floating point (10^k a few ulps off), so the lowest decade
+/// went unlabelled.
+fn p_ticks(floor: f64) -> (Vec<f64>, Vec<f64>) {
+    let lowest = floor.log10().round() as i32;
+    let decades: Vec<f64> = (lowest..=0).map(|k| 10f64.powi(k)).collect();
+    let multiples = (lowest..0)
+        .flat_map(|k| (2..10).map(move |m| m as f64 * 10f64.powi(k)))
+        .collect();
+    (decades, multiples)
+}
 
 /// A chart with a log probability axis from `floor` to 1 over `x` on `top`, captioned.
 fn log_p_chart<'a, DB: DrawingBackend>(
@@ -256,7 +272,14 @@ fn log_p_chart<'a, DB: DrawingBackend>(
         .margin_right(style.px(18.0))
         .x_label_area_size(style.px(42.0))
         .y_label_area_size(style.px(62.0))
-        .build_cartesian_2d(x0..x1, (floor..1.0).log_scale())
+        .build_cartesian_2d(x0..x1, {
+            let (decades, multiples) = p_ticks(floor);
+            // The range starts at the decade itself, so that its tick is inside it.
+            (decades[0]..1.0)
+                .log_scale()
+                .with_key_points(decades)
+                .with_light_points(multiples)
+        })
         .map_err(err)
 }
 
