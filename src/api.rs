@@ -1122,7 +1122,7 @@ pub fn roll_stats(
         natural_roll_period_s: case.roll_period,
         hydrodynamics: case.hydro.method.clone(),
         stats: r.stats.into(),
-        notes: case.notes.clone(),
+        notes: case.notes.iter().chain(&r.notes).cloned().collect(),
     })
 }
 

@@ -489,3 +489,57 @@ fn the_weather_criterion_in_the_time_domain_leaves_a_sea_state_out() {
         b.notes
     );
 }
+
+/// roll-stats says when its maxima are not from a steady roll. From an initial heel of 5°
+/// in a head sea that barely excites roll (Hs 4 m, Tp 10 s, 7.8 m/s) the roll decays
+/// through the 600 s record (the Weibull shape falls below 1 and its largest roll in an
+/// hour is far above the largest observed): the note says so and what to do. In a sea
+/// that sustains parametric roll (Hs 5 m, Tp 7 s at 4.4 m/s: encounter period near half
+/// the natural roll period) from a small start, the roll is steady and no note is given.
+/// The check's false alarms on steady roll are measured in `sea::statistics` (3 % to 7 %
+/// at its nominal 1 % on records of this length).
+#[test]
+fn roll_stats_note_a_roll_that_is_not_steady() {
+    let req = api::RollStatsRequest {
+        seeds: 1,
+        record_s: 600.0,
+    };
+    let note = |r: &heelwave::outputs::RollStatsOut| {
+        r.notes.iter().find(|n| n.contains("not steady")).cloned()
+    };
+    let decaying = scenario(r#"{"sea_state":{},"initial_heel_deg":5}"#);
+    let r = api::roll_stats(&decaying, &req, None, &mut |_, _| {}).unwrap();
+    eprintln!(
+        "decaying: Weibull k {:.2}, largest in an hour {:.2}° against {:.2}° observed; {:?}",
+        r.weibull.shape,
+        r.weibull.largest_in_an_hour_deg,
+        r.largest_observed_deg,
+        note(&r)
+    );
+    let n = note(&r).expect("a decaying roll gets the note");
+    assert!(
+        n.contains("die out") && n.contains("--record") && n.contains("initial_heel_deg"),
+        "{n}"
+    );
+    let steady =
+        scenario(r#"{"sea_state":{"hs_m":5,"tp_s":7},"speed_m_s":4.4,"initial_heel_deg":0.5}"#);
+    let r = api::roll_stats(
+        &steady,
+        &api::RollStatsRequest {
+            seeds: 1,
+            record_s: 900.0,
+        },
+        None,
+        &mut |_, _| {},
+    )
+    .unwrap();
+    eprintln!(
+        "steady: Weibull k {:.2}, σ {:.2}°, largest in an hour {:.2}° against {:.2}° observed; {:?}",
+        r.weibull.shape,
+        r.std_roll_deg,
+        r.weibull.largest_in_an_hour_deg,
+        r.largest_observed_deg,
+        note(&r)
+    );
+    assert!(note(&r).is_none(), "{:?}", r.notes);
+}

@@ -33,7 +33,12 @@
 //! cycle on each side (starboard and port, about the mean roll), pooled; the Rayleigh and
 //! Weibull fits by maximum likelihood, the zero up-crossing period Tz of roll, and the most
 //! probable largest |roll| in an hour, the mode of the largest of N = 2·3600/Tz maxima
-//! (both sides), for both fits, beside the largest observed.
+//! (both sides), for both fits, beside the largest observed. The fits assume steady roll:
+//! the roll's mean square in the first and second halves of the records is compared against
+//! its sampling scatter (`statistics::stationarity`), and a note says when they differ (a
+//! start from `initial_heel_deg` that has not died out, or a roll still building up) and
+//! what to do. The start-up excluded is the one every sea command has (ramp and settling,
+//! six encounter periods), which does not wait for the roll to settle.
 //!
 //! Depends on: `simulation` (case, start-up, respond), `sea` (components, statistics),
 //! `inputs`, `error`, rand (ChaCha8).
@@ -416,6 +421,11 @@ pub struct RollStats {
     pub analysed_s: f64,
     /// Integrator statistics.
     pub stats: crate::integrate::Stats,
+    /// The comparison of the roll's level in the halves of the records
+    /// ([`statistics::stationarity`]); `None` when too few cycles for it.
+    pub stationarity: Option<statistics::Stationarity>,
+    /// What the statistics should be read with: a note when the roll is not steady.
+    pub notes: Vec<String>,
 }
 
 /// `roll-stats`: the roll maxima of `record_s` s after the start-up of each of `seeds`.
@@ -432,6 +442,8 @@ pub fn roll_stats(
     let (mut sum, mut sum2, mut count) = (0.0, 0.0, 0usize);
     let (mut crossings, mut span) = (0usize, 0.0);
     let mut largest: f64 = 0.0;
+    let mut records = Vec::with_capacity(seeds.len());
+    let mut t_start = 0.0;
     for (i, &seed) in seeds.iter().enumerate() {
         let c = with_seed(case, seed, inputs)?;
         let settled = realisation(&c, record_s)?;
@@ -455,6 +467,8 @@ pub fn roll_stats(
         maxima.extend(statistics::cycle_maxima(&x, mean));
         let neg: Vec<f64> = x.iter().map(|v| -v).collect();
         maxima.extend(statistics::cycle_maxima(&neg, -mean));
+        records.push((x, mean));
+        t_start = c.t_settle;
         progress(i + 1, seeds.len());
     }
     let maxima: Vec<f64> = maxima.into_iter().filter(|m| *m > 0.0).collect();
@@ -483,7 +497,29 @@ pub fn roll_stats(
     let rayleigh = statistics::fit_rayleigh(&maxima)?;
     let weibull = statistics::fit_weibull(&maxima)?;
     let per_hour = 2.0 * 3600.0 / tz;
+    let cycle = (tz / ROLL_SAMPLE_S).round().max(1.0) as usize;
+    let pairs: Vec<(&[f64], f64)> = records.iter().map(|(x, m)| (x.as_slice(), *m)).collect();
+    let stationarity = statistics::stationarity(&pairs, cycle);
+    let mut notes = Vec::new();
+    if let Some(s) = stationarity.filter(|s| !s.stationary()) {
+        notes.push(format!(
+            "the roll is not steady: its RMS is {:.3}° in the first half of the analysed record and {:.3}° in the second, a change beyond its sampling scatter (p = {:.1e}, tested at {} %); the fits and the largest roll in an hour read that change as a spread of the maxima. The record starts after the start-up ({} encounter periods of ramp and settling, t = {:.0} s), which does not wait for the roll started by initial_heel_deg ({:.1}°) to {}: use a longer --record (the transient then weighs less) or a smaller initial_heel_deg (enough to start the roll: 0.5° to 1°)",
+            s.rms.0.to_degrees(),
+            s.rms.1.to_degrees(),
+            s.p_value,
+            100.0 * statistics::STATIONARITY_SIGNIFICANCE,
+            crate::simulation::RAMP_PERIODS + crate::simulation::SETTLE_PERIODS,
+            t_start,
+            case.y0[PHI].to_degrees(),
+            if s.rms.0 > s.rms.1 { "die out" } else { "build up" },
+        ));
+        if s.rms.0 > s.rms.1 && s.rms.1 < 0.2 * s.rms.0 {
+            notes.push("if the roll dies out altogether, this sea does not sustain roll (a long-crested head or following sea excites it only parametrically): the maxima then describe the decay of the start, not the sea, and no record length changes that".into());
+        }
+    }
     Ok(RollStats {
+        stationarity,
+        notes,
         largest_in_an_hour: (
             rayleigh.most_probable_largest(per_hour),
             weibull.most_probable_largest(per_hour),

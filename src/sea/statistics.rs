@@ -2,7 +2,8 @@
 //! exceeding a threshold with its confidence interval and how it converges, the empirical
 //! distribution, Rayleigh and Weibull fits of maxima by maximum likelihood, the most
 //! probable largest value in a duration, zero up-crossings and cycle maxima of a record,
-//! and Welch's spectral density estimate.
+//! a check that a record's level is steady before its maxima are fitted, and Welch's
+//! spectral density estimate.
 //!
 //! # Confidence interval of an exceedance probability
 //! k of n samples exceed: p̂ = k/n. The default interval is **Clopper–Pearson** (the
@@ -29,7 +30,7 @@
 use crate::{Error, Result};
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
-use statrs::distribution::{Beta, ContinuousCDF, Normal};
+use statrs::distribution::{Beta, ContinuousCDF, Normal, StudentsT};
 use std::f64::consts::PI;
 
 /// Binomial confidence interval.
@@ -409,6 +410,181 @@ pub fn cycle_maxima(x: &[f64], mean: f64) -> Vec<f64> {
     out
 }
 
+/// Nominal significance level of [`stationarity`]. On steady narrow-band records of 60
+/// cycles the false alarms measured are 3 % to 7 % (more for lighter damping: `tests`).
+pub const STATIONARITY_SIGNIFICANCE: f64 = 0.01;
+
+/// The comparison of the level of a record's first and second halves (a check that the roll
+/// is steady before a distribution is fitted to its maxima).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stationarity {
+    /// RMS about the record's mean in the first and the second halves (units of the record).
+    pub rms: (f64, f64),
+    /// The difference of the halves' mean log cycle mean squares over its standard error.
+    pub z: f64,
+    /// Degrees of freedom of that standard error (Welch–Satterthwaite, of the effective
+    /// numbers of independent cycles).
+    pub dof: f64,
+    /// Two-sided p-value of z against Student's t with `dof`.
+    pub p_value: f64,
+}
+
+impl Stationarity {
+    /// Whether the halves agree at [`STATIONARITY_SIGNIFICANCE`].
+    pub fn stationary(&self) -> bool {
+        self.p_value >= STATIONARITY_SIGNIFICANCE
+    }
+}
+
+/// Whether records are stationary in level: each of `records` is an evenly sampled record
+/// with its mean, `cycle` the samples in one roll cycle (the zero up-crossing period over
+/// the step); the mean square about the mean in the first halves (pooled over the records)
+/// is compared with that in the second halves. `None` when a half has fewer than 8 cycles
+/// or no variation.
+///
+/// Why this test: a decaying (or growing) transient changes the level of the roll across
+/// the record, which the fits of its maxima then read as a spread (a decaying start-up gives
+/// a Weibull shape below 1 and a largest roll in an hour far above any observed). The mean
+/// square is what the Rayleigh fit estimates (the maxima's mean square is 2σ² for a
+/// narrow-band roll); it is compared between the halves on the log scale, z = ln(m₁/m₂)/
+/// √(V₁ + V₂), Vₕ = Var(mₕ)/mₕ² (the delta method), approximately standard normal for a
+/// stationary record. Roll comes in groups as long as its decay time, so successive cycles
+/// are far from independent: the record is cut into cycles, and the cycles' mean squares
+/// eⱼ are taken as an AR(1) sequence, the exact correlation of the squared envelope of a
+/// linear oscillator's response to a broad excitation (|r(τ)|² = e^{−2ζωₙ|τ|}), so Var(mₕ)
+/// = s²(1 + ρ)/(n(1 − ρ)), ρ the lag-one correlation of the eⱼ corrected for its
+/// small-sample bias ((nρ̂ + 1)/(n − 3), Marriott–Pope), s and ρ taken about a straight line
+/// fitted to each half (under stationarity that removes almost nothing, while a trend would
+/// otherwise count as scatter and hide itself). Simpler tests were weighed: a Weibull shape
+/// below 1 is also what a stationary but intermittent (parametric) roll can give, and a
+/// Mann–Kendall trend test on the maxima assumes them independent, which grouped roll is
+/// not (its false alarms would be far above its level). A nonparametric long-run variance
+/// (Newey–West) was tried and rejected: on records of a few decay times its own scatter
+/// gave 18 % false alarms at a 1 % level. The false alarms of this test are measured in
+/// `tests`.
+pub fn stationarity(records: &[(&[f64], f64)], cycle: usize) -> Option<Stationarity> {
+    let cycle = cycle.max(1);
+    // Each record's halves as sequences of cycle mean squares.
+    let halves: Vec<(Vec<f64>, Vec<f64>)> = records
+        .iter()
+        .map(|(x, mean)| {
+            let e: Vec<f64> = x
+                .chunks_exact(cycle)
+                .map(|c| {
+                    let e = c.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / cycle as f64;
+                    e.max(f64::MIN_POSITIVE).ln()
+                })
+                .collect();
+            let mid = e.len() / 2;
+            (e[..mid].to_vec(), e[mid..].to_vec())
+        })
+        .collect();
+    // Residuals about each run's straight line.
+    // Residuals about each run's straight line.
+    let detrend = |y: &[f64]| -> Vec<f64> {
+        let m = y.len() as f64;
+        let mean = y.iter().sum::<f64>() / m;
+        let ti = (m - 1.0) / 2.0;
+        let (mut sty, mut stt) = (0.0, 0.0);
+        for (i, v) in y.iter().enumerate() {
+            let d = i as f64 - ti;
+            sty += d * (v - mean);
+            stt += d * d;
+        }
+        let slope = if stt > 0.0 { sty / stt } else { 0.0 };
+        y.iter()
+            .enumerate()
+            .map(|(i, v)| v - mean - slope * (i as f64 - ti))
+            .collect()
+    };
+    let runs: Vec<[Vec<f64>; 2]> = halves
+        .iter()
+        .map(|(a, b)| [detrend(a), detrend(b)])
+        .collect();
+    // One ρ for both halves (the same process under stationarity), from all the residuals,
+    // corrected for its small-sample bias.
+    let (mut c0, mut c1, mut n, mut pieces) = (0.0, 0.0, 0usize, 0usize);
+    for r in runs.iter().flatten() {
+        c0 += r.iter().map(|v| v * v).sum::<f64>();
+        c1 += r.iter().zip(&r[1..]).map(|(a, b)| a * b).sum::<f64>();
+        n += r.len();
+        pieces += 1;
+    }
+    if c0.is_nan() || c0 <= 0.0 {
+        return None;
+    }
+    let per_piece = n as f64 / pieces as f64;
+    let rho = ((per_piece * c1 / c0 + 1.0) / (per_piece - 3.0)).clamp(0.0, 0.99);
+    let inflation = (1.0 + rho) / (1.0 - rho);
+    let half = |h: usize| -> Option<(f64, f64, f64, f64)> {
+        let count: usize = halves
+            .iter()
+            .map(|p| if h == 0 { p.0.len() } else { p.1.len() })
+            .sum();
+        if count < 8 * halves.len() {
+            return None;
+        }
+        let sum: f64 = halves
+            .iter()
+            .map(|p| if h == 0 { &p.0 } else { &p.1 }.iter().sum::<f64>())
+            .sum();
+        let ss: f64 = runs
+            .iter()
+            .map(|r| r[h].iter().map(|v| v * v).sum::<f64>())
+            .sum();
+        let squares: f64 = records
+            .iter()
+            .map(|(x, mean)| {
+                let (nb, mid) = (x.len() / cycle, x.len() / cycle / 2);
+                let part = if h == 0 {
+                    &x[..mid * cycle]
+                } else {
+                    &x[mid * cycle..nb * cycle]
+                };
+                part.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()
+            })
+            .sum();
+        let m = count as f64;
+        // Sample size n/inflation: what s²/n_eff needs; and its degrees of freedom.
+        Some((
+            squares / (m * cycle as f64),
+            sum / m,
+            ss / m * inflation / m,
+            m / inflation,
+        ))
+    };
+    let (m1, l1, v1, n1) = half(0)?;
+    let (m2, l2, v2, n2) = half(1)?;
+    if !(m1 > 0.0 && m2 > 0.0) {
+        return None;
+    }
+    let v = v1 + v2;
+    let ratio = l1 - l2;
+    let z = if v > 0.0 {
+        ratio / v.sqrt()
+    } else if ratio == 0.0 {
+        0.0
+    } else {
+        ratio.signum() * f64::INFINITY
+    };
+    // Welch–Satterthwaite degrees of freedom of the effective sizes (the scatter is
+    // estimated from few independent cycles: a normal reference would give too many false
+    // alarms).
+    let dof = if v1 > 0.0 && v2 > 0.0 {
+        ((v1 + v2).powi(2) / (v1 * v1 / (n1 - 1.0).max(1.0) + v2 * v2 / (n2 - 1.0).max(1.0)))
+            .max(1.0)
+    } else {
+        1.0
+    };
+    let t = StudentsT::new(0.0, 1.0, dof).ok()?;
+    Some(Stationarity {
+        rms: (m1.sqrt(), m2.sqrt()),
+        z,
+        dof,
+        p_value: 2.0 * (1.0 - t.cdf(z.abs())),
+    })
+}
+
 /// Welch's estimate of the one-sided spectral density of an evenly sampled record (step
 /// `dt` s): Hann-windowed segments of `segment` samples overlapping by half, mean removed
 /// per segment. Returns (ω rad/s, S(ω) units²·s/rad), normalised so Σ S Δω ≈ variance.
@@ -463,6 +639,99 @@ mod tests {
     use super::*;
     use rand::rngs::ChaCha8Rng;
     use rand::{RngExt, SeedableRng};
+
+    /// A narrow-band Gaussian roll: a damped oscillator (natural frequency `wn` rad/s,
+    /// damping ratio `zeta`) driven by white noise, discretised exactly as an AR(2) process
+    /// at step `dt`, started after ten decay times so it is stationary; plus the free decay
+    /// from `start` (units of the stationary standard deviation). `n` samples, unit variance.
+    fn oscillator(
+        rng: &mut ChaCha8Rng,
+        wn: f64,
+        zeta: f64,
+        dt: f64,
+        n: usize,
+        start: f64,
+    ) -> Vec<f64> {
+        let r = (-zeta * wn * dt).exp();
+        let wd = wn * (1.0 - zeta * zeta).sqrt();
+        let (a1, a2) = (2.0 * r * (wd * dt).cos(), -r * r);
+        let mut gauss = || {
+            let (u, v): (f64, f64) = (rng.random(), rng.random());
+            (-2.0 * (1.0 - u).ln()).sqrt() * (2.0 * PI * v).cos()
+        };
+        let burn = (10.0 / (zeta * wn * dt)) as usize;
+        let (mut x1, mut x2) = (0.0, 0.0);
+        let mut x = Vec::with_capacity(n);
+        for i in 0..burn + n {
+            let x0 = a1 * x1 + a2 * x2 + gauss();
+            (x2, x1) = (x1, x0);
+            if i >= burn {
+                x.push(x0);
+            }
+        }
+        let sd = (x.iter().map(|v| v * v).sum::<f64>() / n as f64).sqrt();
+        x.iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let t = i as f64 * dt;
+                v / sd + start * (-zeta * wn * t).exp() * (wd * t).cos()
+            })
+            .collect()
+    }
+
+    /// The stationarity check on narrow-band records of 600 s with a 10 s period (60 cycles)
+    /// and damping ratios ζ 0.01, 0.02, 0.05, 0.1 (groups of many to a few cycles), 400
+    /// records each. Stationary, the false alarms measured are 7.3 %, 5.5 %, 2.8 % and 3.3 %
+    /// at a nominal 1 %: a 600 s record of light damping holds only a few decay times, and
+    /// the AR(1) inflation is an approximation. A free decay from 10⁴ times the steady
+    /// standard deviation (what roll-stats meets when the sea hardly sustains roll and the
+    /// initial heel does all) is seen in 100 %, 89 %, 73 % and 0 % of records (at ζ 0.1 it
+    /// is over in the first 150 s, and the fits barely see it); a decay from 20σ over a steady
+    /// roll in 53 %, 64 %, 5 % and 2 %.
+    #[test]
+    fn stationarity_keeps_near_its_level_and_sees_a_decay() {
+        let mut rng = ChaCha8Rng::seed_from_u64(16);
+        let (wn, dt, n) = (2.0 * PI / 10.0, 0.2, 3000);
+        let trials = 400;
+        let flagged = |x: &[f64]| {
+            let mean = x.iter().sum::<f64>() / x.len() as f64;
+            !stationarity(&[(x, mean)], (10.0 / dt) as usize)
+                .unwrap()
+                .stationary()
+        };
+        let mut results = Vec::new();
+        for (zeta, bound) in [(0.01, 0.10), (0.02, 0.08), (0.05, 0.05), (0.1, 0.05)] {
+            let count = |rng: &mut ChaCha8Rng, start: f64| {
+                (0..trials)
+                    .filter(|_| flagged(&oscillator(rng, wn, zeta, dt, n, start)))
+                    .count()
+            };
+            let steady = count(&mut rng, 0.0);
+            let over_steady = count(&mut rng, 20.0);
+            let pure = count(&mut rng, 1e4);
+            eprintln!(
+                "ζ {zeta}: false alarms {steady}/{trials}; decays from 20σ seen {over_steady}/{trials}, from 10⁴σ {pure}/{trials}"
+            );
+            results.push((zeta, bound, steady, pure));
+        }
+        for (zeta, bound, steady, pure) in results {
+            assert!(
+                (steady as f64) < bound * trials as f64,
+                "ζ {zeta}: {steady} false alarms of {trials}"
+            );
+            // A decay that spans the record is seen always; one that reaches the steady level
+            // inside it leaves a knee that the straight line does not take out, which raises
+            // the estimated scatter (measured: 89 % at ζ 0.02, 73 % at 0.05).
+            if zeta == 0.01 {
+                assert_eq!(pure, trials, "ζ {zeta}: {pure} of {trials} decays seen");
+            } else if zeta == 0.02 {
+                assert!(
+                    pure as f64 > 0.85 * trials as f64,
+                    "ζ {zeta}: {pure} of {trials}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn clopper_pearson_covers_at_least_the_nominal_level() {
