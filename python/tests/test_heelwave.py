@@ -85,13 +85,13 @@ def test_a_batch_equals_its_cases_run_alone_and_a_session_shares_the_setup():
     assert out[1]["result"] == hw.run("simulate", cases[1]["scenario"], arrays=False)
     assert out[2]["ok"] is False and "above the deck" in out[2]["error"]
     assert out[4]["set"] == {"scenario.loading.kg_m": 7.6}
-    assert out[4]["result"] == hw.heeling({"loading": {"kg_m": 7.6}})
+    assert out[4]["result"] == hw.run("heeling", {"loading": {"kg_m": 7.6}}, arrays=False)
     s = hw.Session()
     first = s.run("simulate", cases[0]["scenario"], arrays=False)
     second = s.run("simulate", cases[1]["scenario"], arrays=False)
     assert (first, second) == (out[0]["result"], out[1]["result"])
     # One ship: one set of statics, one source, one set of coefficients for one wave.
-    assert s.counts() == {"files": 0, "statics": 1, "sources": 1, "coefficients": 1}
+    assert s.counts() == {"files": 0, "statics": 1, "sources": 1, "coefficients": 1, "memory_fits": 0}
     assert [c["id"] for c in hw.expand(cases[3])] == ["g/0", "g/1"]
     assert hw.version() == hw.__version__ and "simulate" in hw.commands()
 
