@@ -370,12 +370,7 @@ impl StripModel {
             sigma_true,
             radiation: r,
             fk,
-            // A11/ρ∇ as written in `surge_radiation` (k1 ρ∇/ρ∇, not k1: the same bits).
-            diffraction: [
-                fk[0] * (self.k1 * (rho * self.volume) / (rho * self.volume)),
-                f3_diff,
-                f5_diff,
-            ],
+            diffraction: [fk[0] * self.surge_added_mass_ratio(), f3_diff, f5_diff],
             notes,
         })
     }
@@ -430,12 +425,19 @@ impl StripModel {
     /// estimate (A11/ρ∇)·FK.
     fn surge_radiation(&self, sigma: f64) -> (f64, f64) {
         let (rho, g) = (self.rho, self.g);
-        let rho_v = rho * self.volume;
-        let a11 = self.k1 * rho_v;
+        let a11 = self.k1 * (rho * self.volume);
         let kk = sigma * sigma / g;
-        let x1 = froude_krylov(&self.body, &self.pose, rho, g, kk, -1.0)[0] * (1.0 + a11 / rho_v);
+        let x1 = froude_krylov(&self.body, &self.pose, rho, g, kk, -1.0)[0]
+            * (1.0 + self.surge_added_mass_ratio());
         let b11 = kk * sigma * x1.norm_sqr() / (4.0 * rho * g * g);
         (a11, b11)
+    }
+
+    /// A11/ρ∇ from Lamb's k1, computed as A11 divided by ρ∇ (k1 ρ∇/ρ∇, which is not always k1
+    /// to the last bit: kept so, the surge terms are those of every earlier result).
+    fn surge_added_mass_ratio(&self) -> f64 {
+        let rho_v = self.rho * self.volume;
+        self.k1 * rho_v / rho_v
     }
 
     /// How the coefficients were obtained, with the `notes` of this frequency.
