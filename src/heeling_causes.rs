@@ -41,6 +41,22 @@ pub enum LeverCurve {
     },
 }
 
+/// A tabulated lever (m) at heel `deg` (deg): linear between the points of `heel_deg`
+/// (increasing, at least one) and `lever_m`, held at the end values. The one rule of
+/// [`LeverCurve::Table`] and of the output's lever curve (`outputs::LeverCurveOut`).
+pub fn table_lever(heel_deg: &[f64], lever_m: &[f64], deg: f64) -> f64 {
+    let n = heel_deg.len().min(lever_m.len());
+    if n == 1 || deg <= heel_deg[0] {
+        return lever_m[0];
+    }
+    if deg >= heel_deg[n - 1] {
+        return lever_m[n - 1];
+    }
+    let k = heel_deg[..n].partition_point(|&h| h <= deg).clamp(1, n - 1);
+    let t = (deg - heel_deg[k - 1]) / (heel_deg[k] - heel_deg[k - 1]);
+    lever_m[k - 1] + t * (lever_m[k] - lever_m[k - 1])
+}
+
 impl LeverCurve {
     /// A lever independent of heel (m).
     pub fn constant(lever_m: f64) -> Self {
@@ -60,17 +76,7 @@ impl LeverCurve {
                 sin_m,
             } => constant_m + cos_m * phi.cos() + sin_m * phi.sin(),
             LeverCurve::Table { heel_deg, lever_m } => {
-                let d = phi.to_degrees();
-                let n = heel_deg.len();
-                if d <= heel_deg[0] {
-                    return lever_m[0];
-                }
-                if d >= heel_deg[n - 1] {
-                    return lever_m[n - 1];
-                }
-                let k = heel_deg.partition_point(|&h| h <= d).clamp(1, n - 1);
-                let t = (d - heel_deg[k - 1]) / (heel_deg[k] - heel_deg[k - 1]);
-                lever_m[k - 1] + t * (lever_m[k] - lever_m[k - 1])
+                table_lever(heel_deg, lever_m, phi.to_degrees())
             }
         }
     }

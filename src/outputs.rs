@@ -3,7 +3,7 @@
 //! unknown fields are ignored), so the charts take the plain objects the page holds as they
 //! are, with no mirror types.
 //! Depends on: serde, `hydrostatics`, `hydrodynamics`, `dynamics`, `integrate` and `analysis`
-//! (the result types they wrap).
+//! (the result types they wrap), `heeling_causes` (the lever table's interpolation).
 
 use crate::analysis::rao_time_domain::TimeDomainRao;
 use crate::hydrodynamics::Coefficients;
@@ -66,23 +66,17 @@ impl LeverCurveOut {
         LeverCurveOut { heel_deg, lever_m }
     }
 
-    /// The lever (m) at heel `deg` (deg), linear between the grid's points, held at its ends;
-    /// `None` for an empty curve.
+    /// The lever (m) at heel `deg` (deg), linear between the grid's points, held at its ends
+    /// (`heeling_causes::table_lever`); `None` for an empty curve.
     pub fn at(&self, deg: f64) -> Option<f64> {
-        let (h, l) = (&self.heel_deg, &self.lever_m);
-        let n = h.len().min(l.len());
-        if n == 0 {
+        if self.heel_deg.is_empty() || self.lever_m.is_empty() {
             return None;
         }
-        if deg <= h[0] || n == 1 {
-            return Some(l[0]);
-        }
-        if deg >= h[n - 1] {
-            return Some(l[n - 1]);
-        }
-        let k = h[..n].partition_point(|&x| x <= deg).clamp(1, n - 1);
-        let t = (deg - h[k - 1]) / (h[k] - h[k - 1]);
-        Some(l[k - 1] + t * (l[k] - l[k - 1]))
+        Some(crate::heeling_causes::table_lever(
+            &self.heel_deg,
+            &self.lever_m,
+            deg,
+        ))
     }
 }
 
