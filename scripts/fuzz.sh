@@ -14,13 +14,17 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
   cargo install cargo-fuzz --locked
 fi
 export RUSTC_BOOTSTRAP=1
+# One build of every target, into the shared target directory, before the timed runs.
+fuzz_target_dir=$HW_ROOT/target/fuzz
+log "building the fuzz targets (cargo fuzz build, into $fuzz_target_dir)"
+cargo fuzz build --fuzz-dir fuzz --target-dir "$fuzz_target_dir"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for target in stl gdf hull_json wamit scenario decay_csv; do
   log "fuzzing $target for ${seconds} s"
   mkdir -p "$work/$target"
   cp fuzz/corpus/"$target"/* "$work/$target/"
-  if ! cargo fuzz run --fuzz-dir fuzz "$target" "$work/$target" -- \
+  if ! cargo fuzz run --fuzz-dir fuzz --target-dir "$fuzz_target_dir" "$target" "$work/$target" -- \
       -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=65536 >"$work/$target.log" 2>&1; then
     tail -n 30 "$work/$target.log" >&2
     echo "fuzz target $target failed or crashed: see fuzz/artifacts/$target/" >&2

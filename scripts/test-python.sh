@@ -23,15 +23,16 @@ if [ ! -x "$venv/bin/python" ] || ! cmp -s "$reqs" "$stamp"; then
   cp "$reqs" "$stamp"
 fi
 
-log "Python wheel: maturin build --release (python/Cargo.toml)"
+profile=$(pin test_profile)
+log "Python wheel: maturin build --profile $profile (python/Cargo.toml)"
 rm -f target/wheels/heelwave-*.whl
-"$venv/bin/maturin" build --release --quiet -m python/Cargo.toml -i "$venv/bin/python" --out target/wheels
+"$venv/bin/maturin" build --profile "$profile" --quiet -m python/Cargo.toml -i "$venv/bin/python" --out target/wheels
 "$venv/bin/pip" install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/heelwave-*.whl
 
-export HEELWAVE_BIN="${HEELWAVE_BIN:-$HW_ROOT/target/release/heelwave}"
+export HEELWAVE_BIN="${HEELWAVE_BIN:-$HW_ROOT/target/$profile/heelwave}"
 if [ ! -x "$HEELWAVE_BIN" ]; then
-  log "building the command line for the comparison (cargo build --release)"
-  cargo build --release --quiet --bin heelwave
+  log "building the command line for the comparison (cargo build --profile $profile)"
+  cargo build --profile "$profile" --quiet --bin heelwave
 fi
 log "pytest python/tests"
 cd python/tests

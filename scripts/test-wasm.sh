@@ -23,4 +23,4 @@ case "$where" in
     ;;
   *) echo "usage: scripts/test-wasm.sh node|chrome [cargo test args]" >&2; exit 2 ;;
 esac
-exec cargo test --"$(pin profile)" --target "$target" "$@"
+exec cargo test --profile "$(pin test_profile)" --target "$target" "$@"
