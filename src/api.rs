@@ -92,7 +92,7 @@ pub fn heeling_in(
 ) -> Result<HeelingOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
     let st = match shared {
-        Some(shared) => shared.for_scenario(scenario).stability(&inputs.ship)?,
+        Some(shared) => shared.keyed().stability(&inputs.ship)?,
         None => hydrostatics::stability(&inputs.ship)?,
     };
     let m = simulation::moment_of(&inputs, &st)?;
@@ -226,13 +226,13 @@ pub fn case_in(
     shared: Option<&SharedSetup>,
 ) -> Result<Case> {
     let inputs = crate::resolve::resolve(scenario, read)?;
-    case_of(scenario, &inputs, shared)
+    case_of(&inputs, shared)
 }
 
 /// The case of a scenario's resolved `inputs`, with the shared set-up if given.
-fn case_of(scenario: &Scenario, inputs: &Inputs, shared: Option<&SharedSetup>) -> Result<Case> {
+fn case_of(inputs: &Inputs, shared: Option<&SharedSetup>) -> Result<Case> {
     match shared {
-        Some(shared) => Case::with_setup(inputs, &shared.for_scenario(scenario)),
+        Some(shared) => Case::with_setup(inputs, &shared.keyed()),
         None => Case::new(inputs),
     }
 }
@@ -263,7 +263,7 @@ pub fn simulate_in(
 ) -> Result<SimulationOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::budget::estimate("simulate", &inputs, Work::Simulate)?.check()?;
-    let case = case_of(scenario, &inputs, shared)?;
+    let case = case_of(&inputs, shared)?;
     let crest_position = scenario.heeling.crest_position;
     let run = simulation::run(&case)?;
     let r = &run.response;
@@ -402,7 +402,7 @@ pub fn sweep_at_in(
         full,
     };
     crate::budget::estimate("sweep", &inputs, work)?.check()?;
-    let case = case_of(scenario, &inputs, shared)?;
+    let case = case_of(&inputs, shared)?;
     let settled = simulation::settle(&case)?;
     sweep_positions(&case, &settled, positions, full, progress)
 }
@@ -886,7 +886,7 @@ pub fn probability(
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::command_seas::check("probability", "probability", &inputs)?;
     crate::budget::estimate("probability", &inputs, probability_work(request))?.check()?;
-    let case = case_of(scenario, &inputs, None)?;
+    let case = case_of(&inputs, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
     let extra: Vec<f64> = request
         .thresholds_deg
@@ -1103,7 +1103,7 @@ pub fn roll_stats(
         record_s: request.record_s,
     };
     crate::budget::estimate("roll-stats", &quiet, work)?.check()?;
-    let case = case_of(scenario, &quiet, None)?;
+    let case = case_of(&quiet, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
     let r = dp::roll_stats(&case, &quiet, &seeds, request.record_s, &mut |d, t| {
         progress(d, t)

@@ -10,32 +10,33 @@
 //!
 //! [`Setup`] is what [`Case::with_setup`](crate::simulation::Case::with_setup) asks for them:
 //! [`Fresh`] computes them every time (a single command), [`Keyed`] takes them from a
-//! [`SharedSetup`] under a key made from the scenario fields that determine them, so that
-//! cases with the same hull and loading compute them once. Every cached value is the value a
-//! fresh computation gives (the computations are deterministic), so the cache changes the
-//! speed of a campaign and never its numbers; errors are cached like values.
+//! [`SharedSetup`] under a key made from the resolved inputs they are computed from, so that
+//! cases with the same ship compute them once. Every cached value is the value a fresh
+//! computation gives (the computations are deterministic), so the cache changes the speed of
+//! a campaign and never its numbers; errors are cached like values.
 //!
-//! Keys (`SharedSetup::key`): the statics and the coefficient source are keyed on the
-//! scenario's `hull`, `mesh`, `loading` and `water` (everything [`Ship`] is resolved from),
-//! the source also on `hydrodynamics`; the time-domain coefficients besides on the wave
-//! frequency and heading (bit patterns of the resolved radians) and the speed; the memory fit
-//! under the source's key (ship and `hydrodynamics`) alone: it is of zero-speed coefficients
-//! on a table fixed by the ship and the source, so the speed, the heading, the wave or sea
-//! and the moment do not enter it. What does depend on the case (the speed parts of the
-//! damping at its encounter frequency, the scaling of the memory states:
+//! Keys: the statics under the resolved ship's [`ShipKey`] (canonical bytes of every field of
+//! the [`Ship`]: the hull as built with its mesh and perpendiculars, the mesh in body axes,
+//! the loading, the water; never the scenario's text, which misses what a field such as
+//! `hull_spec` or `mesh_stations` builds); the coefficient source under the ship's key and
+//! the `hydrodynamics` choice; the time-domain coefficients besides under the wave frequency
+//! and heading (bit patterns of the resolved radians) and the speed; the memory fit under the
+//! source's key alone: it is of zero-speed coefficients on a table fixed by the ship and the
+//! source, so the speed, the heading, the wave or sea and the moment do not enter it. What
+//! does depend on the case (the speed parts of the damping at its encounter frequency, the
+//! scaling of the memory states:
 //! [`HeavePitchMemory::from_fit`](crate::radiation::HeavePitchMemory::from_fit)) is made per
-//! case from the cached fit. Files named by
-//! a scenario (a hull file, panel-code results) are read once per [`SharedSetup`]: a campaign
-//! sees one snapshot of them. At most [`SharedSetup::CAPACITY`] entries of each kind are
-//! kept; beyond that the oldest are dropped (they are recomputed if needed again).
+//! case from the cached fit. Files named by a scenario (a hull file, panel-code results) are
+//! read once per [`SharedSetup`]: a campaign sees one snapshot of them. At most
+//! [`SharedSetup::CAPACITY`] entries of each kind are kept; beyond that the oldest are
+//! dropped (they are recomputed if needed again).
 //! Depends on: `hydrostatics`, `hydro_source`, `hydrodynamics` (the coefficient types),
-//! `radiation` (the memory fit), `scenario` (the key), `ship`, `waves`, `error`.
+//! `radiation` (the memory fit), `hull` and `ship` (the key), `waves`, `error`.
 
 use crate::hydro_source::{self, Hydrodynamics, Source};
 use crate::hydrodynamics::{Coefficients, Stiffness};
 use crate::hydrostatics::{self, Stability};
 use crate::radiation::ZeroSpeedMemory;
-use crate::scenario::Scenario;
 use crate::ship::Ship;
 use crate::waves::RegularWave;
 use crate::Result;
@@ -159,10 +160,10 @@ impl<K: Hash + Eq + Clone, V: Clone> OnceMap<K, V> {
 /// Dask worker), safe to use from many threads at once.
 pub struct SharedSetup {
     files: OnceMap<String, Result<Arc<Vec<u8>>>>,
-    statics: OnceMap<String, Result<Stability>>,
-    sources: OnceMap<String, Result<Option<Arc<Source>>>>,
-    coefficients: OnceMap<(String, [u64; 3]), Result<TimeDomain>>,
-    memory_fits: OnceMap<String, Result<Arc<ZeroSpeedMemory>>>,
+    statics: OnceMap<ShipKey, Result<Stability>>,
+    sources: OnceMap<SourceKey, Result<Option<Arc<Source>>>>,
+    coefficients: OnceMap<CoefficientKey, Result<TimeDomain>>,
+    memory_fits: OnceMap<SourceKey, Result<Arc<ZeroSpeedMemory>>>,
 }
 
 /// How many entries a [`SharedSetup`] holds of each kind.
@@ -204,24 +205,10 @@ impl SharedSetup {
         }
     }
 
-    /// The key of what determines a scenario's ship: its `hull`, `mesh`, `loading` and
-    /// `water` fields as canonical JSON (serde's field order, shortest round-trip numbers).
-    pub fn key(scenario: &Scenario) -> String {
-        serde_json::to_string(&(
-            &scenario.hull,
-            scenario.mesh,
-            &scenario.loading,
-            &scenario.water,
-        ))
-        .unwrap_or_default()
-    }
-
-    /// The set-up of `scenario`'s cases, from this cache.
-    pub fn for_scenario(&self, scenario: &Scenario) -> Keyed<'_> {
-        Keyed {
-            cache: self,
-            ship: Self::key(scenario),
-        }
+    /// The set-up of every case from this cache, each value under the key of the ship it
+    /// is asked for ([`ShipKey::of`]).
+    pub fn keyed(&self) -> Keyed<'_> {
+        Keyed { cache: self }
     }
 
     /// A file's bytes through `read`, read once per cache (a campaign sees one snapshot).
@@ -244,24 +231,30 @@ impl SharedSetup {
     }
 }
 
-/// The set-up of one scenario's ship from a [`SharedSetup`].
+/// The set-up of a case from a [`SharedSetup`]: each value under the key of the resolved
+/// ship it is asked for, so it is the value a [`Fresh`] set-up gives for that ship.
 pub struct Keyed<'a> {
     cache: &'a SharedSetup,
-    ship: String,
 }
 
-impl Keyed<'_> {
-    /// The key of the coefficient source of `choice` for this ship.
-    fn source_key(&self, choice: &Hydrodynamics) -> String {
-        format!("{}|{}", self.ship, choice.as_str())
-    }
+/// The key of a coefficient source: the ship's and the `hydrodynamics` choice (its text: a
+/// panel-code path is read once per cache, like every file of a campaign).
+type SourceKey = (ShipKey, String);
+
+/// The key of a set of time-domain coefficients: the source's, and the wave's frequency and
+/// heading (bit patterns of the radians; `None`: still water) and the speed (bits of m/s),
+/// all that [`hydro_source::time_domain_from`] reads besides the ship and the source.
+type CoefficientKey = (SourceKey, Option<[u64; 2]>, u64);
+
+fn source_key(ship: &Ship, choice: &Hydrodynamics) -> SourceKey {
+    (ShipKey::of(ship), choice.as_str().to_string())
 }
 
 impl Setup for Keyed<'_> {
     fn stability(&self, ship: &Ship) -> Result<Stability> {
         self.cache
             .statics
-            .get_or(&self.ship, || hydrostatics::stability(ship))
+            .get_or(&ShipKey::of(ship), || hydrostatics::stability(ship))
     }
 
     fn time_domain(
@@ -271,26 +264,24 @@ impl Setup for Keyed<'_> {
         wave: Option<&RegularWave>,
         speed: f64,
     ) -> Result<(Coefficients, Stiffness)> {
-        let source_key = self.source_key(choice);
-        let condition = match wave {
-            Some(w) => [w.omega.to_bits(), w.heading.to_bits(), speed.to_bits()],
-            // Still water: the coefficients are taken at the natural roll frequency at zero
-            // speed whatever the speed (`hydro_source::time_domain`), but the speed is kept
-            // in the key so the restoring terms' key is complete.
-            None => [u64::MAX, u64::MAX, speed.to_bits()],
-        };
-        self.cache
-            .coefficients
-            .get_or(&(source_key, condition), || {
-                let source = self.source(ship, choice)?;
-                hydro_source::time_domain_from(ship, source.as_deref(), wave, speed)
-            })
+        // Still water: the coefficients are taken at the natural roll frequency at zero
+        // speed whatever the speed (`hydro_source::time_domain`), but the speed is kept in
+        // the key so the restoring terms' key is complete.
+        let key: CoefficientKey = (
+            source_key(ship, choice),
+            wave.map(|w| [w.omega.to_bits(), w.heading.to_bits()]),
+            speed.to_bits(),
+        );
+        self.cache.coefficients.get_or(&key, || {
+            let source = self.source(ship, choice)?;
+            hydro_source::time_domain_from(ship, source.as_deref(), wave, speed)
+        })
     }
 
     fn source(&self, ship: &Ship, choice: &Hydrodynamics) -> Result<Option<Arc<Source>>> {
         self.cache
             .sources
-            .get_or(&self.source_key(choice), || Fresh.source(ship, choice))
+            .get_or(&source_key(ship, choice), || Fresh.source(ship, choice))
     }
 
     fn memory_fit(
@@ -299,8 +290,157 @@ impl Setup for Keyed<'_> {
         choice: &Hydrodynamics,
         source: &Source,
     ) -> Result<Arc<ZeroSpeedMemory>> {
-        self.cache.memory_fits.get_or(&self.source_key(choice), || {
-            Fresh.memory_fit(ship, choice, source)
-        })
+        self.cache
+            .memory_fits
+            .get_or(&source_key(ship, choice), || {
+                Fresh.memory_fit(ship, choice, source)
+            })
+    }
+}
+
+/// The key of a resolved ship: canonical bytes of every field of the [`Ship`] the set-up's
+/// computations read (the hull as built: name, mesh, perpendiculars, depth, deck edge, the
+/// file's particulars and notes; the mesh in body axes; the loading; the water), so two ships
+/// share a value exactly when every number the core would compute them from has the same
+/// bits, however the scenarios spelled them. The bytes themselves are the key (no hash of
+/// them: two ships never collide), shared by the entries of one ship through an `Arc`.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct ShipKey(Arc<[u8]>);
+
+impl ShipKey {
+    /// The key of `ship`.
+    ///
+    /// Every struct is destructured without `..`, so a field added to [`Ship`], `Hull`,
+    /// `Mesh`, `BodyMesh`, `EdgeWeights` or `Particulars` does not compile here until it is
+    /// written into the key: a new field stays covered. Each variable-length part is
+    /// preceded by its length, so the bytes read back one way only.
+    pub fn of(ship: &Ship) -> ShipKey {
+        use crate::hull::{BodyMesh, EdgeWeights, Hull, Mesh, Particulars};
+        let Ship {
+            hull,
+            body,
+            mass,
+            kg,
+            lcg,
+            kxx,
+            kyy,
+            rho,
+            g,
+        } = ship;
+        let Hull {
+            name,
+            mesh,
+            lpp_m,
+            ap_x_m,
+            depth_m,
+            deck_edge,
+            particulars,
+            notes,
+            from_mesh,
+        } = hull;
+        let Mesh {
+            vertices,
+            triangles,
+        } = mesh;
+        let BodyMesh {
+            vertices: body_vertices,
+            triangles: body_triangles,
+            edges,
+            edge_weights,
+        } = body;
+        let Particulars {
+            displacement_t,
+            kg_m,
+            lcg_m,
+            kxx_m,
+            kyy_m,
+            alpha_per_s,
+            beta_per_rad,
+            density_kg_m3,
+        } = particulars;
+        let mut b = KeyBytes(Vec::with_capacity(
+            8 * (3 * (vertices.len() + body_vertices.len()) + 6 * edge_weights.len())
+                + 4 * 3 * (triangles.len() + body_triangles.len())
+                + 256,
+        ));
+        b.text(name);
+        b.points(vertices);
+        b.triangles(triangles);
+        b.numbers(&[*lpp_m, *ap_x_m, *depth_m]);
+        b.points(deck_edge);
+        for p in [
+            displacement_t,
+            kg_m,
+            lcg_m,
+            kxx_m,
+            kyy_m,
+            alpha_per_s,
+            beta_per_rad,
+            density_kg_m3,
+        ] {
+            match p {
+                Some(v) => b.numbers(&[1.0, *v]),
+                None => b.numbers(&[0.0]),
+            }
+        }
+        b.len(notes.len());
+        notes.iter().for_each(|n| b.text(n));
+        b.len(usize::from(*from_mesh));
+        b.points(body_vertices);
+        b.triangles(body_triangles);
+        b.len(edges.len());
+        for e in edges {
+            e.iter().for_each(|&i| b.u32(i));
+        }
+        b.len(edge_weights.len());
+        for EdgeWeights {
+            area_vector,
+            moment_vector,
+        } in edge_weights
+        {
+            b.numbers(area_vector.as_slice());
+            b.numbers(moment_vector.as_slice());
+        }
+        b.numbers(&[*mass, *kg, *lcg, *kxx, *kyy, *rho, *g]);
+        ShipKey(b.0.into())
+    }
+}
+
+/// The writer of a [`ShipKey`]'s bytes: numbers as their bit patterns (little-endian), so
+/// −0 and 0 or two NaNs are told apart rather than mixed up.
+struct KeyBytes(Vec<u8>);
+
+impl KeyBytes {
+    fn u32(&mut self, v: u32) {
+        self.0.extend_from_slice(&v.to_le_bytes());
+    }
+
+    fn len(&mut self, n: usize) {
+        self.0.extend_from_slice(&(n as u64).to_le_bytes());
+    }
+
+    fn numbers(&mut self, v: &[f64]) {
+        for x in v {
+            self.0.extend_from_slice(&x.to_bits().to_le_bytes());
+        }
+    }
+
+    fn points(&mut self, points: &[nalgebra::Vector3<f64>]) {
+        self.len(points.len());
+        for p in points {
+            self.numbers(p.as_slice());
+        }
+    }
+
+    fn triangles(&mut self, triangles: &[[u32; 3]]) {
+        self.len(triangles.len());
+        for t in triangles {
+            t.iter().for_each(|&i| self.u32(i));
+        }
+    }
+
+    fn text(&mut self, t: &str) {
+        self.len(t.len());
+        self.0.extend_from_slice(t.as_bytes());
     }
 }
