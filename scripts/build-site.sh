@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Build the static site into one folder (default dist/site/, pins.toml [site]) that any static
+# Build the static site into one folder (default dist/site/, wasm-pack.toml [site]) that any static
 # host serves, at its root or under a sub-path (every URL in it is relative):
 #   index.html, the page's scripts and styles, model.html (docs/model.md rendered: the help
 #   links into it), pkg/ (the wasm module, through wasm-opt unless
-#   pins.toml says "off", and its glue), the workers' script, hulls/ (the built-in hulls as
+#   wasm-pack.toml says "off", and its glue), the workers' script, hulls/ (the built-in hulls as
 #   files), icons/, manifest.webmanifest, sw.js (the service worker, stamped with the build's
 #   id and file list) and build.json.
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Build the WebAssembly module of the page into www/pkg (pins.toml [build]): cargo builds the
+# Build the WebAssembly module of the page into www/pkg (wasm-pack.toml [build]): cargo builds the
 # crate for wasm32-unknown-unknown (release profile) and wasm-bindgen (the pinned
 # wasm-bindgen-cli) writes the ES-module glue, --target web. On a machine without
 # wasm-bindgen-cli its install runs beside the crate's compile (log in the target folder).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build the calculator and serve it on loopback: http://127.0.0.1:8080/ (host and port in
-# pins.toml; override with HEELWAVE_PORT). Everything runs in the browser. This is the
+# wasm-pack.toml; override with HEELWAVE_PORT). Everything runs in the browser. This is the
 # development page (www/ as it is, no service worker); the site a host serves is
 # scripts/build-site.sh.
 set -euo pipefail

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Install what heelwave's build and tests need, each behind a version check so that a machine
-# that has it already spends no time. Pins: pins.toml.
+# that has it already spends no time. Pins: wasm-pack.toml.
 #
 #   scripts/setup.sh [PART...]      parts (default: target bindgen):
 #     target    the Rust target wasm32-unknown-unknown (rustup)
 #     bindgen   wasm-bindgen-cli (wasm-bindgen and wasm-bindgen-test-runner), from crates.io
+#     wasmpack  wasm-pack (the test command's `wasm-pack test --node`), from crates.io
 #     browser   Debian's Chromium + ChromeDriver (apt) and playwright-core (npm, tests/e2e)
 #     binaryen  wasm-opt from npm binaryen (scripts/node_modules), for scripts/build-site.sh
 #     docs      npm marked (scripts/node_modules), which renders docs/model.md for the site
@@ -33,7 +34,7 @@ for part in "${parts[@]}"; do
     bindgen)
       wb=$(pin wasm_bindgen)
       if ! grep -q "wasm-bindgen = \"=$wb\"" Cargo.toml; then
-        echo "Cargo.toml must pin wasm-bindgen = \"=$wb\" (pins.toml says $wb)" >&2; exit 2
+        echo "Cargo.toml must pin wasm-bindgen = \"=$wb\" (wasm-pack.toml says $wb)" >&2; exit 2
       fi
       if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$wb" ] \
           || [ "$(wasm-bindgen-test-runner --version 2>/dev/null | awk '{print $2}')" != "$wb" ]; then
@@ -41,6 +42,13 @@ for part in "${parts[@]}"; do
         # Not --locked: the registry mirror lacks one of its locked dependencies.
         # shellcheck disable=SC2046
         cargo install wasm-bindgen-cli --version "=$wb" $(pin wasm_bindgen_features)
+      fi
+      ;;
+    wasmpack)
+      wp=$(pin wasm_pack)
+      if [ "$(wasm-pack --version 2>/dev/null | awk '{print $2}')" != "$wp" ]; then
+        log "installing wasm-pack $wp"
+        cargo install wasm-pack --version "$wp" --locked
       fi
       ;;
     browser)
@@ -60,7 +68,7 @@ for part in "${parts[@]}"; do
       bv=$(pin binaryen)
       if [ "$(npm_version scripts binaryen)" != "$bv" ]; then
         if ! grep -q "\"binaryen\": \"$bv\"" scripts/package.json; then
-          echo "scripts/package.json must pin \"binaryen\": \"$bv\" (pins.toml says $bv)" >&2; exit 2
+          echo "scripts/package.json must pin \"binaryen\": \"$bv\" (wasm-pack.toml says $bv)" >&2; exit 2
         fi
         log "installing binaryen $bv (npm ci in scripts/: wasm-opt)"
         (cd scripts && npm ci --no-audit --no-fund --loglevel=error)
@@ -73,6 +81,6 @@ for part in "${parts[@]}"; do
         (cd scripts && npm ci --no-audit --no-fund --loglevel=error)
       fi
       ;;
-    *) echo "setup.sh: unknown part $part (target, bindgen, browser, binaryen, docs)" >&2; exit 2 ;;
+    *) echo "setup.sh: unknown part $part (target, bindgen, wasmpack, browser, binaryen, docs)" >&2; exit 2 ;;
   esac
 done

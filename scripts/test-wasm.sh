@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Run heelwave's tests compiled to WebAssembly, with wasm-bindgen-test-runner (from the pinned
-# wasm-bindgen-cli) as cargo's runner for wasm32 (what `wasm-pack test` did, without it):
+# wasm-bindgen-cli) as cargo's runner for wasm32 (what `wasm-pack test` does; the test command runs Node's through wasm-pack):
 #
 #   scripts/test-wasm.sh node   [CARGO TEST ARGS]   every test, in Node (browser-only suites skip)
 #   scripts/test-wasm.sh chrome [CARGO TEST ARGS]   the run_in_browser suites, in headless

@@ -22,8 +22,8 @@ cargo test --release --quiet
 log "Python package: clippy, then wheel into target/venv and pytest (scripts/test-python.sh)"
 cargo clippy -p heelwave-python --quiet -- -D warnings
 "$HW_ROOT/scripts/test-python.sh"
-log "WebAssembly tests in Node (wasm-bindgen-test-runner)"
-"$HW_ROOT/scripts/test-wasm.sh" node
+log "WebAssembly tests in Node (wasm-pack test --node)"
+"$HW_ROOT/scripts/setup.sh" target bindgen wasmpack && wasm-pack test --node --"$(pin profile)"
 if ls tests/browser_*.rs >/dev/null 2>&1; then
   log "WebAssembly tests in headless Chromium (wasm-bindgen-test-runner, chromedriver)"
   "$HW_ROOT/scripts/test-wasm.sh" chrome --test 'browser_*'

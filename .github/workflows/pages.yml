@@ -24,7 +24,7 @@ jobs:
             ~/.cargo/bin/wasm-bindgen*
             ~/.cargo/registry
             target
-          key: site-${{ hashFiles('Cargo.lock', 'pins.toml') }}
+          key: site-${{ hashFiles('Cargo.lock', 'wasm-pack.toml') }}
       - run: ./scripts/build-site.sh dist/site
       - uses: actions/upload-pages-artifact@v3
         with:
