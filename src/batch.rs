@@ -15,11 +15,10 @@
 //!
 //! This module holds no I/O: the caller gives the input lines and a sink for the output
 //! lines (the CLI reads standard input or a file and writes standard output).
-//! Depends on: `api` (the commands), `requests` (the options), `scenario`, `setup`, `error`,
+//! Depends on: `commands` (the command table), `api`, `scenario`, `setup`, `error`,
 //! serde_json, rayon.
 
 use crate::api;
-use crate::requests::{GzRequest, OmegaRange, SimulateOptions, SweepRequest, GZ_LIMITS};
 use crate::scenario::Scenario;
 use crate::setup::SharedSetup;
 use crate::{Error, Result};
@@ -27,22 +26,8 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use std::collections::{BTreeMap, HashMap};
 
-/// The commands a batch line may name (those of `docs/interface.md` that take a scenario).
-pub const COMMANDS: [&str; 13] = [
-    "hydrostatics",
-    "gz",
-    "heeling",
-    "simulate",
-    "sweep",
-    "gm-wave",
-    "gz-wave",
-    "coefficients",
-    "rao",
-    "spectrum",
-    "mathieu",
-    "probability",
-    "roll-stats",
-];
+/// The commands a batch line may name: those of the command table (`commands::TABLE`).
+pub const COMMANDS: [&str; crate::commands::COUNT] = crate::commands::NAMES;
 
 /// Most cases one grid line may expand into.
 pub const MAX_GRID_CASES: u64 = 10_000_000;
@@ -144,45 +129,11 @@ struct OutLine<'a> {
     error: Option<String>,
 }
 
-/// The options object of a command merged over its defaults, read into its request type
-/// (unknown option names are refused; errors name `options`).
-fn options_of<T: Serialize + for<'de> Deserialize<'de>>(defaults: T, given: &Value) -> Result<T> {
-    let mut merged = serde_json::to_value(defaults).map_err(|e| Error::Io(e.to_string()))?;
-    if let (Value::Object(m), Value::Object(g)) = (&mut merged, given) {
-        for (k, v) in g {
-            m.insert(k.clone(), v.clone());
-        }
-    }
-    serde_json::from_value(merged).map_err(|e| Error::option("options", given, e.to_string()))
-}
-
-/// Refuse options for a command that takes none.
-fn no_options(command: &str, given: &Value) -> Result<()> {
-    match given {
-        Value::Object(m) if m.is_empty() => Ok(()),
-        _ => Err(Error::option(
-            "options",
-            given,
-            format!("{command} takes no options"),
-        )),
-    }
-}
-
-/// Options of `rao`: the frequencies and the time-domain check.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RaoOptions {
-    from: f64,
-    to: f64,
-    step: f64,
-    time_domain: bool,
-}
-
-/// Run one command of the api on a scenario with its options object (`{}` for the defaults,
-/// the names of the WebAssembly functions' options: `docs/interface.md`), giving the result
-/// as the JSON value the command line prints. Option errors name `options` and the field.
-/// `shared` gives the set-up shared with other cases (`None`: computed for this case alone;
-/// the numbers are the same either way).
+/// Run one command of the table (`commands::TABLE`) on a scenario with its options object
+/// (`{}` for the defaults, the names of the WebAssembly functions' options:
+/// `docs/interface.md`), giving the result as the JSON value the command line prints. Option
+/// errors name `options` and the field. `shared` gives the set-up shared with other cases
+/// (`None`: computed for this case alone; the numbers are the same either way).
 pub fn run_command(
     command: &str,
     scenario: &Scenario,
@@ -190,118 +141,12 @@ pub fn run_command(
     read: api::HullReader,
     shared: Option<&SharedSetup>,
 ) -> Result<Value> {
-    let opt = |e: Error| e.for_option("options");
-    let value = |v: std::result::Result<Value, serde_json::Error>| {
-        v.map_err(|e| Error::Io(format!("cannot write the result: {e}")))
-    };
-    if !options.is_object() {
-        return Err(Error::option("options", options, "must be a JSON object"));
-    }
-    match command {
-        "hydrostatics" => {
-            no_options(command, options)?;
-            value(serde_json::to_value(api::hydrostatics(scenario, read)?))
-        }
-        "gz" => {
-            let r: GzRequest = options_of(GzRequest::default(), options)?;
-            r.check(GZ_LIMITS).map_err(opt)?;
-            value(serde_json::to_value(api::gz(scenario, &r, read)?))
-        }
-        "gz-wave" => {
-            let r: GzRequest = options_of(GzRequest::IN_WAVE, options)?;
-            r.check(api::GZ_WAVE_LIMITS).map_err(opt)?;
-            value(serde_json::to_value(api::gz_wave(scenario, &r, read)?))
-        }
-        "heeling" => {
-            no_options(command, options)?;
-            value(serde_json::to_value(api::heeling_in(
-                scenario, read, shared,
-            )?))
-        }
-        "simulate" => {
-            let o: SimulateOptions = options_of(SimulateOptions::default(), options)?;
-            value(serde_json::to_value(api::simulate_in(
-                scenario, read, o, shared,
-            )?))
-        }
-        "sweep" => {
-            let r: SweepRequest = options_of(SweepRequest::default(), options)?;
-            r.positions().map_err(opt)?;
-            let out = api::sweep_in(scenario, &r, read, &mut |_, _| {}, shared)?;
-            value(serde_json::to_value(out))
-        }
-        "gm-wave" => {
-            let r: SweepRequest = options_of(api::GmWaveRequest::default(), options)?;
-            r.positions().map_err(opt)?;
-            value(serde_json::to_value(api::gm_wave(scenario, &r, read)?))
-        }
-        "coefficients" => {
-            let r: OmegaRange = options_of(OmegaRange::default(), options)?;
-            r.values().map_err(opt)?;
-            value(serde_json::to_value(api::coefficients(scenario, &r, read)?))
-        }
-        "rao" => {
-            let d = OmegaRange::default();
-            let defaults = RaoOptions {
-                from: d.from,
-                to: d.to,
-                step: d.step,
-                time_domain: false,
-            };
-            let o: RaoOptions = options_of(defaults, options)?;
-            let r = OmegaRange {
-                from: o.from,
-                to: o.to,
-                step: o.step,
-            };
-            r.values().map_err(opt)?;
-            value(serde_json::to_value(api::rao(
-                scenario,
-                &r,
-                o.time_domain,
-                read,
-            )?))
-        }
-        "spectrum" => {
-            no_options(command, options)?;
-            value(serde_json::to_value(api::spectrum_in(
-                scenario, read, shared,
-            )?))
-        }
-        "mathieu" => {
-            no_options(command, options)?;
-            value(serde_json::to_value(api::mathieu(scenario, read)?))
-        }
-        // The options under the WebAssembly functions' names (`onsets`, `seeds`, `record_s`,
-        // `thresholds_deg`, `downflooding_deg`, `confidence`, `part`), checked first so an
-        // error names `options` and the field, as the command line names its flag.
-        "probability" => {
-            let r: api::ProbabilityRequest =
-                options_of(api::ProbabilityRequest::default(), options)?;
-            r.check().map_err(opt)?;
-            value(serde_json::to_value(api::probability(
-                scenario,
-                &r,
-                read,
-                &mut |_, _| {},
-            )?))
-        }
-        "roll-stats" => {
-            let r: api::RollStatsRequest = options_of(api::RollStatsRequest::default(), options)?;
-            r.check().map_err(opt)?;
-            value(serde_json::to_value(api::roll_stats(
-                scenario,
-                &r,
-                read,
-                &mut |_, _| {},
-            )?))
-        }
-        other => Err(Error::option(
-            "command",
-            crate::error::user_text(other),
-            format!("must be one of {}", COMMANDS.join(", ")),
-        )),
-    }
+    crate::commands::run(
+        command,
+        scenario,
+        options,
+        &crate::commands::Context { read, shared },
+    )
 }
 
 /// Set the value at a dotted path (`scenario.loading.kg_m`) inside a case line's object,

@@ -27,6 +27,7 @@ pub mod api;
 pub mod batch;
 pub mod budget;
 pub mod command_seas;
+pub mod commands;
 pub mod criteria;
 pub mod dynamics;
 pub mod error;

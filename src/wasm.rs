@@ -363,6 +363,36 @@ pub fn command_seas() -> Result<JsValue, JsValue> {
     to_js(&crate::command_seas::COMMAND_SEAS)
 }
 
+/// `commands()`: the command table as data (`commands::TABLE`): `[{name, summary, options:
+/// [{key, flag, kind, unit, description}], defaults, seas: {command, still_water,
+/// regular_wave, sea_state}}]`, the commands the generic [`run`] takes, for the page's lists.
+#[wasm_bindgen]
+pub fn commands() -> Result<JsValue, JsValue> {
+    to_js(&crate::commands::table_data())
+}
+
+/// `run(command, scenario, options)`: any command of `commands()` on a scenario with its
+/// options object (`undefined`/`null`: the defaults), the result as the batch line's `result`
+/// and the command line's JSON; errors as the batch's (options named `options (KEY)`). The
+/// named functions (`gz`, `simulate`, …) stay, the same commands.
+#[wasm_bindgen]
+pub fn run(command: &str, scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+    let s = scenario_from(scenario)?;
+    let o = match options_from::<serde_json::Value>(options, "options")? {
+        serde_json::Value::Null => serde_json::Value::Object(Default::default()),
+        o => o,
+    };
+    let result = with_hull(&s, |read| {
+        crate::commands::run(
+            command,
+            &s,
+            &o,
+            &crate::commands::Context { read, shared: None },
+        )
+    })?;
+    to_js(&result)
+}
+
 /// `crestPositions(options)`: the crest positions (x/Lpp) a sweep with options `{from, to,
 /// step}` runs (default 0:1:0.05), checked as the sweep checks them.
 #[wasm_bindgen(js_name = crestPositions)]

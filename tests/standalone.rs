@@ -863,9 +863,10 @@ fn intervals_are_read_as_written() {
 /// imports it, so the core never loops back through the commands).
 #[test]
 fn only_the_doors_import_the_command_layer() {
-    const DOORS: [&str; 4] = [
+    const DOORS: [&str; 5] = [
         "src/api.rs",
         "src/batch.rs",
+        "src/commands/mod.rs",
         "src/reproduce.rs",
         "src/wasm.rs",
     ];

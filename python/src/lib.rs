@@ -52,9 +52,9 @@ fn run_json(
 
 /// run(command, scenario_json, options_json) -> result_json
 ///
-/// Run one command (`hydrostatics`, `gz`, `heeling`, `simulate`, `sweep`, `gm-wave`,
-/// `gz-wave`, `coefficients`, `rao`, `spectrum`, `mathieu`, `probability`, `roll-stats`) on
-/// a scenario with its options,
+/// Run one command of the command table (`commands()`: `hydrostatics`, `gz`, `heeling`,
+/// `simulate`, `sweep`, `gm-wave`, `gz-wave`, `coefficients`, `rao`, `spectrum`, `mathieu`,
+/// `probability`, `roll-stats`, `criteria`) on a scenario with its options,
 /// both JSON text; the set-up is computed for this case alone, as the command line does.
 #[pyfunction]
 fn run(py: Python<'_>, command: &str, scenario: &str, options: &str) -> PyResult<String> {
