@@ -118,3 +118,12 @@ def test_a_probability_campaign_gives_a_table_with_a_column_per_threshold():
             for part in ("probability", "lower", "upper", "threshold_deg"):
                 assert table[f"exceedance.{e['name']}.{part}"][i] == e[part]
     assert {"exceedance.15°.probability", "exceedance.deck edge.upper", "exceedance.40°.lower"} <= set(table.columns)
+
+
+def test_every_command_of_the_table_has_its_function():
+    # hw.commands() is the Rust command table's list (src/commands/); each has a function.
+    for name in hw.commands():
+        assert callable(getattr(hw, name.replace("-", "_"))), name
+    assert "criteria" in hw.commands()
+    r = hw.criteria({"mesh": "coarse"})
+    assert r["rows"] and "all_pass" in r

@@ -29,6 +29,7 @@ __all__ = [
     "batch",
     "coefficients",
     "commands",
+    "criteria",
     "expand",
     "gm_wave",
     "gz",
@@ -199,6 +200,13 @@ def roll_stats(scenario=None, options=None):
     Weibull fits and the most probable largest roll in an hour; options ``seeds`` (1),
     ``record_s`` (900)."""
     return run("roll-stats", scenario, options)
+
+
+def criteria(scenario=None, options=None):
+    """The verdicts of the stability rules on the scenario's loading (IS Code 2008 Part A 2.2,
+    2.3, 3.1; the Level 1 checks of MSC.1/Circ.1627); option ``time_domain`` (False) also runs
+    the weather criterion's scenario in the time domain."""
+    return run("criteria", scenario, options)
 
 
 def expand(line):
