@@ -126,4 +126,4 @@ def test_every_command_of_the_table_has_its_function():
         assert callable(getattr(hw, name.replace("-", "_"))), name
     assert "criteria" in hw.commands()
     r = hw.criteria({"mesh": "coarse"})
-    assert r["rows"] and "all_pass" in r
+    assert len(r["rows"]) > 0 and "all_pass" in r
