@@ -36,8 +36,9 @@ cargo test --profile ci --quiet
 stage "Python package: wheel into target/venv and pytest (scripts/test-python.sh)"
 HEELWAVE_BIN="$HW_ROOT/target/ci/heelwave" "$HW_ROOT/scripts/test-python.sh"
 
-stage "WebAssembly tests in Node (wasm-bindgen-test-runner)"
-"$HW_ROOT/scripts/test-wasm.sh" node
+stage "WebAssembly tests in Node (wasm-pack test --node, profile $(pin test_profile))"
+"$HW_ROOT/scripts/setup.sh" target bindgen wasmpack
+wasm-pack test --node --profile "$(pin test_profile)"
 if ls tests/browser_*.rs >/dev/null 2>&1; then
   stage "WebAssembly tests in headless Chromium (wasm-bindgen-test-runner, chromedriver)"
   "$HW_ROOT/scripts/test-wasm.sh" chrome --test 'browser_*'
