@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
-# Build the WebAssembly module of the page into www/pkg (pins.toml [build]): cargo builds the
-# crate for wasm32-unknown-unknown (release profile) and wasm-bindgen (the pinned
-# wasm-bindgen-cli) writes the ES-module glue, --target web. On a machine without
+# Build the WebAssembly modules of the page (pins.toml [build]): cargo builds the crate for
+# wasm32-unknown-unknown (release profile) twice, and wasm-bindgen (the pinned
+# wasm-bindgen-cli) writes each one's ES-module glue, --target web:
+#   www/pkg        every export (the default features): the tests, the benchmarks, and the
+#                  page's criteria, analyses, sea-state statistics and their charts, loaded
+#                  when asked;
+#   www/pkg/first  without the `extras` feature: the exports of the page's first answer
+#                  (statics, simulate, sweeps, estimates, schema, the first charts), the
+#                  module the page loads first (Cargo.toml [features]).
+# The two builds share the target folder (the dependencies are built once); the crate itself
+# is compiled and linked once per feature set. On a machine without
 # wasm-bindgen-cli its install runs beside the crate's compile (log in the target folder).
 # Also copies the built-in hulls into www/hulls/ (generated, like www/pkg), the files the site
 # offers as downloads and templates.
@@ -27,9 +35,21 @@ if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$wb" ]; then
   install_pid=$!
 fi
 
-log "building the wasm module (cargo, $profile, $target)"
 flag=--$profile
 [ "$profile" = dev ] && flag=
+dir=$profile
+[ "$profile" = dev ] && dir=debug
+first=$(pin first_out_dir)
+staged="$target_dir/first-module"
+log "building the page's first wasm module (cargo, $profile, $target, --no-default-features)"
+if ! cargo build --lib $flag --target "$target" --no-default-features; then
+  [ -n "$install_pid" ] && kill "$install_pid" 2>/dev/null
+  exit 1
+fi
+# Kept aside: the second build writes the same file name.
+mkdir -p "$staged"
+cp "$target_dir/$target/$dir/heelwave.wasm" "$staged/heelwave.wasm"
+log "building the whole wasm module (cargo, $profile, $target)"
 if ! cargo build --lib $flag --target "$target"; then
   [ -n "$install_pid" ] && kill "$install_pid" 2>/dev/null
   exit 1
@@ -43,12 +63,12 @@ if [ -n "$install_pid" ]; then
   fi
 fi
 
-dir=$profile
-[ "$profile" = dev ] && dir=debug
-log "wasm-bindgen --target $(pin target) into $out"
+log "wasm-bindgen --target $(pin target) into $out and $first"
 rm -rf "${HW_ROOT:?}/$out"
 wasm-bindgen --target "$(pin target)" --no-typescript --out-dir "$HW_ROOT/$out" \
   "$target_dir/$target/$dir/heelwave.wasm"
+wasm-bindgen --target "$(pin target)" --no-typescript --out-dir "$HW_ROOT/$first" \
+  "$staged/heelwave.wasm"
 mkdir -p www/hulls
 cp hulls/*.hull.json www/hulls/
 # The model's description for the page's help links (generated, like www/hulls; the site build

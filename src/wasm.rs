@@ -173,6 +173,7 @@ pub fn heeling(scenario: JsValue) -> Result<JsValue, JsValue> {
 
 /// `criteria(scenario, options)`: the rules' verdicts on the scenario's loading, as
 /// `heelwave criteria`; options `{time_domain}` (false) as `--time-domain`.
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn criteria(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -190,6 +191,7 @@ pub fn simulate(scenario: JsValue) -> Result<JsValue, JsValue> {
 /// `benchWaveLoads(mesh, repeats)`: evaluate the lean wave pressure integral `repeats` times
 /// on the benchmark case of `api::wave_integral_benchmark` (`mesh`: "coarse" or "fine") and
 /// return the last heave force (N); `scripts/bench-wasm.mjs` times it.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = benchWaveLoads)]
 pub fn bench_wave_loads(mesh: &str, repeats: u32) -> Result<f64, JsValue> {
     let density: crate::hull::MeshDensity =
@@ -207,6 +209,7 @@ pub fn bench_wave_loads(mesh: &str, repeats: u32) -> Result<f64, JsValue> {
 
 /// `simulateWith(scenario, options)`: `simulate` with options, `{ loads: true }` adding the
 /// loads by origin at every sample.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = simulateWith)]
 pub fn simulate_with(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -217,6 +220,7 @@ pub fn simulate_with(scenario: JsValue, options: JsValue) -> Result<JsValue, JsV
 /// `sweep(scenario, options, onProgress)`: dynamic angle against crest position; options
 /// `{from, to, step, full}` (x/Lpp; default 0:1:0.05, full runs); `onProgress(done, total)`
 /// is called after each position when given.
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn sweep(
     scenario: JsValue,
@@ -237,6 +241,7 @@ pub fn sweep(
 /// thresholds_deg, downflooding_deg, confidence}` (`downflooding_deg` null: the scenario's
 /// `criteria.downflooding_angle_deg`, the output's `downflooding_source` says which);
 /// `onProgress(done, total)` after each onset when given.
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn probability(
     scenario: JsValue,
@@ -254,6 +259,7 @@ pub fn probability(
 /// `probabilityMerge(parts)`: the shares of a probability run split over workers (each a
 /// `probability()` result with options `part: {index, count}`) as one result with the
 /// whole run's numbers (`api::probability_merge`).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = probabilityMerge)]
 pub fn probability_merge(parts: JsValue) -> Result<JsValue, JsValue> {
     let parts: Vec<crate::outputs::ProbabilityOut> = chart_input(parts, "probability shares")?;
@@ -264,6 +270,7 @@ pub fn probability_merge(parts: JsValue) -> Result<JsValue, JsValue> {
 /// without the moment, their Rayleigh and Weibull fits and the most probable largest roll in
 /// an hour (`api::roll_stats`); options `{seeds, record_s}`; `onProgress(done, total)` after
 /// each seed when given.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = rollStats)]
 pub fn roll_stats(
     scenario: JsValue,
@@ -309,6 +316,7 @@ pub fn sweep_positions(
 }
 
 /// The default scenario with every field spelt out (for the page's form).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = defaultScenario)]
 pub fn default_scenario() -> Result<JsValue, JsValue> {
     to_js(&Scenario::default())
@@ -523,6 +531,7 @@ fn canvas_area(
 
 /// Draw the GZ curve (a `gz()` result) and, when given, the heeling lever (a `heeling()`
 /// result) into the canvas with id `canvas_id`.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawGz)]
 pub fn draw_gz(canvas_id: &str, gz: JsValue, heeling: JsValue) -> Result<(), JsValue> {
     let gz: crate::hydrostatics::GzCurve = serde_wasm_bindgen::from_value(gz).map_err(js_error)?;
@@ -656,6 +665,7 @@ pub fn hull_outline(scenario: JsValue) -> Result<JsValue, JsValue> {
 
 /// `gmWave(scenario, options)`: quasi-static GM in the scenario's wave against the crest
 /// position; options `{from, to, step}` (x/Lpp; default 0:1:0.05).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = gmWave)]
 pub fn gm_wave(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -674,6 +684,7 @@ pub fn gm_wave(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> 
 
 /// Take the `pressure` option ("hydrostatic", the default, or "stretched") out of an options
 /// object.
+#[cfg(feature = "extras")]
 fn take_pressure(
     v: &mut serde_json::Value,
     what: &str,
@@ -707,6 +718,7 @@ pub fn estimate_cost(
 /// `meshFigures(scenario)`: the mesh of the scenario's hull and how it floats at the
 /// scenario's loading (`api::mesh_figures`): `{panels, mesh_stations, enclosed_volume_m3,
 /// loading, draft_m, gmt_m, gz_30_m}`.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = meshFigures)]
 pub fn mesh_figures(scenario: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -717,6 +729,7 @@ pub fn mesh_figures(scenario: JsValue) -> Result<JsValue, JsValue> {
 /// mesh of the scenario's `mesh_stations` and `mesh` (`coarse`), both at the loading the full
 /// mesh floats (the scenario's, completed on the full mesh): `{full, coarse}`, each as
 /// `meshFigures`. Each mesh is loaded once and kept (`registerHullFile`).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = meshComparison)]
 pub fn mesh_comparison(scenario: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -735,6 +748,7 @@ pub fn mesh_comparison(scenario: JsValue) -> Result<JsValue, JsValue> {
 
 /// `spectrum(scenario)`: simulate the scenario and return the amplitude spectrum of the roll
 /// after the onset, its peaks, the natural roll and the encounter frequencies.
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn spectrum(scenario: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -744,6 +758,7 @@ pub fn spectrum(scenario: JsValue) -> Result<JsValue, JsValue> {
 /// `mathieu(scenario, options)`: the Ince–Strutt chart (101 × 41 grid) and the ship's
 /// operating point with its verdict; options `{pressure}` (of the GM in the wave:
 /// "hydrostatic", the default, or "stretched"), said in the result's `pressure`.
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn mathieu(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
@@ -762,12 +777,14 @@ pub fn mathieu(scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> 
 
 /// `decayFit(csvText)`: α, β, the period and the residual fitted to a roll-decay record
 /// (CSV of t s, roll deg).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = decayFit)]
 pub fn decay_fit(csv_text: &str) -> Result<JsValue, JsValue> {
     to_js(&api::decay_fit(csv_text).map_err(js_error)?)
 }
 
 /// `drawGmWave(canvasId, gmWave, scale)`: GM against crest position of a `gmWave()` result.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawGmWave)]
 pub fn draw_gm_wave(canvas_id: &str, gm: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::analysis::gm_wave::GmInWave = chart_input(gm, "gm-wave")?;
@@ -776,6 +793,7 @@ pub fn draw_gm_wave(canvas_id: &str, gm: JsValue, scale: Option<f64>) -> Result<
 }
 
 /// `drawSpectrum(canvasId, spectrum, scale)`: the roll spectrum of a `spectrum()` result.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawSpectrum)]
 pub fn draw_spectrum(canvas_id: &str, spec: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::outputs::SpectrumOut = chart_input(spec, "spectrum")?;
@@ -784,6 +802,7 @@ pub fn draw_spectrum(canvas_id: &str, spec: JsValue, scale: Option<f64>) -> Resu
 }
 
 /// `drawMathieu(canvasId, mathieu, scale)`: the Ince–Strutt chart of a `mathieu()` result.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawMathieu)]
 pub fn draw_mathieu(canvas_id: &str, m: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::outputs::MathieuOut = chart_input(m, "mathieu")?;
@@ -794,6 +813,7 @@ pub fn draw_mathieu(canvas_id: &str, m: JsValue, scale: Option<f64>) -> Result<(
 /// `drawDecayFit(canvasId, csvText, fit, scale)`: the decay record of the CSV text with the
 /// extrema and the fitted decay of a `decayFit()` result (the record alone when `fit` is
 /// null).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawDecayFit)]
 pub fn draw_decay_fit(
     canvas_id: &str,
@@ -819,6 +839,7 @@ pub fn draw_decay_fit(
 
 /// `drawSeaRecord(canvasId, simulation, scale)`: the sea's elevation at G and the roll over
 /// the whole run of a `simulate()` result.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawSeaRecord)]
 pub fn draw_sea_record(
     canvas_id: &str,
@@ -832,6 +853,7 @@ pub fn draw_sea_record(
 
 /// `drawAngleHistogram(canvasId, probability, scale)`: the histogram of the dynamic angle
 /// of a `probability()` result.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawAngleHistogram)]
 pub fn draw_angle_histogram(
     canvas_id: &str,
@@ -845,6 +867,7 @@ pub fn draw_angle_histogram(
 
 /// `drawExceedance(canvasId, probability, scale)`: P(angle > x) with its confidence band and
 /// the thresholds of a `probability()` result.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawExceedance)]
 pub fn draw_exceedance(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::outputs::ProbabilityOut = chart_input(p, "probability")?;
@@ -854,6 +877,7 @@ pub fn draw_exceedance(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Resul
 
 /// `drawConvergence(canvasId, probability, scale)`: the estimates of a `probability()`
 /// result against the number of samples.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawConvergence)]
 pub fn draw_convergence(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::outputs::ProbabilityOut = chart_input(p, "probability")?;
@@ -864,6 +888,7 @@ pub fn draw_convergence(canvas_id: &str, p: JsValue, scale: Option<f64>) -> Resu
 /// `drawRollMaxima(canvasId, rollStats, scale)`: the roll maxima of a `rollStats()` result
 /// as P(maximum > x) on a log scale, with the fitted Rayleigh and Weibull curves and the
 /// largest roll in an hour of each.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = drawRollMaxima)]
 pub fn draw_roll_maxima(canvas_id: &str, r: JsValue, scale: Option<f64>) -> Result<(), JsValue> {
     let v: crate::outputs::RollStatsOut = chart_input(r, "roll statistics")?;
