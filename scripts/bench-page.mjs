@@ -4,6 +4,9 @@
 // the first result (the default case simulated and shown), from the navigation's start; the
 // same with Chromium's CPU throttle (4×: a phone-like main thread). Medians of N visits.
 //
+// Before the timings: the size of each page's WebAssembly modules (the first, pkg/first/, and
+// the whole one, pkg/; raw and gzip -9) and the load average, which is printed again at the end.
+//
 //   node scripts/bench-page.mjs [N] [DIR…]    DIR: www (default), a built site (dist/site), or
 //                                             several (their visits interleaved: a fair A/B
 //                                             on a machine whose load changes)
@@ -14,7 +17,10 @@
 // instantiated on the page's thread, each worker's core instantiated and its first jobs,
 // the first run's charts drawn), their medians follow, each as start–end in ms from the
 // navigation's start: where the time of the first answer goes.
+import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
+import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -23,6 +29,17 @@ const { serve } = await import(path.join(root, 'tests/e2e/serve.mjs'));
 
 const n = Number(process.argv[2] || 5);
 const dirs = (process.argv.length > 3 ? process.argv.slice(3) : ['www']).map((d) => path.resolve(root, d));
+const loadavg = () => os.loadavg().map((x) => x.toFixed(2)).join(' ');
+console.log(`load average (1, 5, 15 min) at the start: ${loadavg()} on ${os.cpus().length} cores`);
+for (const d of dirs) {
+  for (const m of ['pkg/first', 'pkg']) {
+    const file = path.join(d, m, 'heelwave_bg.wasm');
+    if (!fs.existsSync(file)) continue;
+    const bytes = fs.readFileSync(file);
+    const gz = zlib.gzipSync(bytes, { level: 9 }).length;
+    console.log(`${path.relative(root, d) || d} ${m}/heelwave_bg.wasm: ${bytes.length} B, ${gz} B gzip -9`);
+  }
+}
 const servers = await Promise.all(dirs.map((d) => serve(d)));
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -97,3 +114,4 @@ for (const throttle of [1, 4]) {
 }
 await browser.close();
 for (const s of servers) await s.close();
+console.log(`load average (1, 5, 15 min) at the end: ${loadavg()}`);

@@ -2,8 +2,9 @@
 # Build the static site into one folder (default dist/site/, pins.toml [site]) that any static
 # host serves, at its root or under a sub-path (every URL in it is relative):
 #   index.html, the page's scripts and styles, model.html (docs/model.md rendered: the help
-#   links into it), pkg/ (the wasm module, through wasm-opt unless
-#   pins.toml says "off", and its glue), the workers' script, hulls/ (the built-in hulls as
+#   links into it), pkg/ (the whole wasm module, through wasm-opt unless
+#   pins.toml says "off", and its glue) and pkg/first/ (the module the page loads first, the
+#   same way), the workers' script, hulls/ (the built-in hulls as
 #   files), icons/, manifest.webmanifest, sw.js (the service worker, stamped with the build's
 #   id and file list) and build.json.
 #
@@ -35,27 +36,45 @@ cp -R www/. "$out/"
 rm -f "$out/pkg/package.json" "$out/pkg/.gitignore" "$out/pkg/README.md"
 node scripts/render-docs.mjs "$out"
 
+first=$(pin first_out_dir)
+first=${first#www/}
+rm -f "$out/$first/package.json" "$out/$first/.gitignore" "$out/$first/README.md"
+size() { node -p 'require("fs").statSync(process.argv[1]).size' "$1"; }
+gz() { gzip -9 -c "$1" | wc -c | tr -d ' '; }
 if [ "$opt" != off ]; then
-  # wasm-opt takes a minute on this module: keep its output per input and flags.
-  key=$(node -e 'const c = require("crypto").createHash("sha256");
-    c.update(require("fs").readFileSync(process.argv[1])); c.update(process.argv[2]);
-    console.log(c.digest("hex").slice(0, 16))' "$pkg/heelwave_bg.wasm" "$opt $(pin binaryen)")
+  # wasm-opt takes a minute or two per module: keep its output per input and flags.
   cache=$HW_ROOT/target/wasm-opt-cache
   mkdir -p "$cache"
   # shellcheck disable=SC2012
-  { ls -t "$cache"/*.wasm 2>/dev/null || true; } | tail -n +5 | xargs -r rm -f
-  if [ ! -f "$cache/$key.wasm" ]; then
-    log "wasm-opt $opt (npm binaryen $(pin binaryen))"
-    # The features rustc enables by default for wasm32-unknown-unknown.
-    scripts/node_modules/.bin/wasm-opt $opt \
-      --enable-bulk-memory --enable-mutable-globals --enable-nontrapping-float-to-int \
-      --enable-sign-ext --enable-reference-types --enable-multivalue \
-      "$pkg/heelwave_bg.wasm" -o "$cache/$key.tmp"
-    mv "$cache/$key.tmp" "$cache/$key.wasm"
-  fi
-  cp "$cache/$key.wasm" "$out/pkg/heelwave_bg.wasm"
-  size() { node -p 'require("fs").statSync(process.argv[1]).size' "$1"; }
-  printf 'wasm module: %s bytes from cargo + wasm-bindgen, %s after wasm-opt %s\n' \
-    "$(size "$pkg/heelwave_bg.wasm")" "$(size "$out/pkg/heelwave_bg.wasm")" "$opt"
+  { ls -t "$cache"/*.wasm 2>/dev/null || true; } | tail -n +7 | xargs -r rm -f
+  # wasm_opt IN OUT: IN through wasm-opt (cached) into OUT.
+  wasm_opt() {
+    local key
+    key=$(node -e 'const c = require("crypto").createHash("sha256");
+      c.update(require("fs").readFileSync(process.argv[1])); c.update(process.argv[2]);
+      console.log(c.digest("hex").slice(0, 16))' "$1" "$opt $(pin binaryen)")
+    if [ ! -f "$cache/$key.wasm" ]; then
+      log "wasm-opt $opt ${1#"$HW_ROOT/"} (npm binaryen $(pin binaryen))"
+      # The features rustc enables by default for wasm32-unknown-unknown.
+      scripts/node_modules/.bin/wasm-opt $opt \
+        --enable-bulk-memory --enable-mutable-globals --enable-nontrapping-float-to-int \
+        --enable-sign-ext --enable-reference-types --enable-multivalue \
+        "$1" -o "$cache/$key.tmp"
+      mv "$cache/$key.tmp" "$cache/$key.wasm"
+    fi
+    cp "$cache/$key.wasm" "$2"
+  }
+  wasm_opt "$HW_ROOT/www/$first/heelwave_bg.wasm" "$out/$first/heelwave_bg.wasm" &
+  first_pid=$!
+  wasm_opt "$pkg/heelwave_bg.wasm" "$out/pkg/heelwave_bg.wasm"
+  wait "$first_pid"
 fi
+# Every module's size (BENCHMARKS.md, "The site's modules"): as cargo and wasm-bindgen
+# leave it, as the site ships it, and gzip -9 of that.
+for m in "$first" pkg; do
+  src=$HW_ROOT/www/$m/heelwave_bg.wasm
+  [ "$m" = pkg ] && src=$pkg/heelwave_bg.wasm
+  printf 'wasm module %s: %s bytes from cargo + wasm-bindgen, %s in the site (wasm-opt %s), %s gzip -9\n' \
+    "$m" "$(size "$src")" "$(size "$out/$m/heelwave_bg.wasm")" "$opt" "$(gz "$out/$m/heelwave_bg.wasm")"
+done
 node scripts/stamp-site.mjs "$out"

@@ -1,4 +1,5 @@
-// heelwave page: start-up and wiring. The WebAssembly core is compiled once here; this
+// heelwave page: start-up and wiring. The WebAssembly core's first module (pkg/first: what
+// the first answer needs; engine.js loads the whole module, pkg/, when asked) is compiled once here; this
 // thread uses it for the schema, the unit conversions and the charts, and workers
 // (engine.js, worker.js) run every computation so the page never freezes. The parts:
 // form.js (reading and writing the form, the URL), messages.js (status line, messages next
@@ -6,7 +7,7 @@
 // (numbers, tables, charts), downloads.js (CSV, JSON), analyses.js (the paper's analyses),
 // state.js (links and localStorage, checked against the core's schema of schema.js).
 // User data only ever reaches the page through textContent.
-import init, * as hw from './pkg/heelwave.js';
+import init, * as hw from './pkg/first/heelwave.js';
 import { compileCore, setHullFile } from './engine.js';
 import * as state from './state.js';
 import { buildSchema } from './schema.js';

@@ -1,6 +1,6 @@
 // Start-up as early as the page allows (a classic script in <head>, run while the page's
 // modules are still loading): the core's compile (WebAssembly.compileStreaming of the
-// preloaded .wasm) and the two workers of the statics and the first run, which load their
+// preloaded .wasm of the first module, pkg/first/) and the two workers of the statics and the first run, which load their
 // script meanwhile. The page's modules (app.js through engine.js) take both over:
 // window.heelwaveBoot = { compiled, workers: [{ worker, made, messages, error }] }; what a
 // worker says before engine.js listens is kept in `messages`. A framed page (frame-guard.js)
@@ -8,7 +8,7 @@
 (function boot() {
   if (document.documentElement.dataset.framed) return;
   if (typeof WebAssembly !== 'object' || typeof Worker !== 'function') return;
-  const url = new URL('pkg/heelwave_bg.wasm', document.baseURI);
+  const url = new URL('pkg/first/heelwave_bg.wasm', document.baseURI);
   // null when streaming is not possible (a server without application/wasm): engine.js then
   // compiles from the bytes and reports errors.
   const compiled = WebAssembly.compileStreaming

@@ -1,8 +1,21 @@
 // Drawing the charts: the Rust functions of src/plot (plotters-canvas) draw into the
 // canvases at their device-pixel size with a scale for text and lines, so that the charts
 // are sharp on 2× screens and readable on phones. The last data of each chart is kept to
-// redraw it when the layout changes size.
-import * as hw from './pkg/heelwave.js';
+// redraw it when the layout changes size. The charts of the first answer are drawn by the
+// first module (pkg/first/); the others (analyses, sea-state statistics) by the whole module
+// (pkg/), instantiated on this thread the first time one of them is drawn.
+import * as hw from './pkg/first/heelwave.js';
+import { compileExtras } from './engine.js';
+
+/** The whole module's glue once it is instantiated here (null before). */
+let whole = null;
+let wholeLoading = null;
+function loadWhole() {
+  wholeLoading ??= Promise.all([import('./pkg/heelwave.js'), compileExtras()])
+    .then(async ([glue, module]) => { await glue.default({ module_or_path: module }); whole = glue; })
+    .catch((e) => { wholeLoading = null; throw e; });
+  return wholeLoading;
+}
 
 const last = new Map();
 
@@ -38,21 +51,25 @@ function placeholder(canvas, text, scale) {
   ctx.fillText(text, canvas.width / 2, canvas.height / 2, canvas.width - 4 * m);
 }
 
+/** The charts drawn by the whole module. */
+const WHOLE = new Set(['chart-gm-wave', 'chart-spectrum', 'chart-mathieu', 'chart-decay', 'chart-sea',
+  'chart-prob-hist', 'chart-prob-exceed', 'chart-prob-conv', 'chart-rollstats']);
+
 const drawers = {
   'chart-roll': (id, d, s) => hw.drawRoll(id, d.sim, s),
   'chart-motions': (id, d, s) => hw.drawMotions(id, d.sim, s),
   'chart-sweep': (id, d, s) => hw.drawSweep(id, d.runs, s),
   'chart-gz': (id, d, s) => hw.drawGzStyled(id, d.gz, d.heeling, s),
   'chart-profile': (id, d, s) => hw.drawWaveProfile(id, d.sim, d.hydro, d.outline, s),
-  'chart-gm-wave': (id, d, s) => hw.drawGmWave(id, d.gm, s),
-  'chart-spectrum': (id, d, s) => hw.drawSpectrum(id, d.spectrum, s),
-  'chart-mathieu': (id, d, s) => hw.drawMathieu(id, d.mathieu, s),
-  'chart-decay': (id, d, s) => hw.drawDecayFit(id, d.csv, d.fit, s),
-  'chart-sea': (id, d, s) => hw.drawSeaRecord(id, d.sim, s),
-  'chart-prob-hist': (id, d, s) => hw.drawAngleHistogram(id, d.p, s),
-  'chart-prob-exceed': (id, d, s) => hw.drawExceedance(id, d.p, s),
-  'chart-prob-conv': (id, d, s) => hw.drawConvergence(id, d.p, s),
-  'chart-rollstats': (id, d, s) => hw.drawRollMaxima(id, d.r, s),
+  'chart-gm-wave': (id, d, s) => whole.drawGmWave(id, d.gm, s),
+  'chart-spectrum': (id, d, s) => whole.drawSpectrum(id, d.spectrum, s),
+  'chart-mathieu': (id, d, s) => whole.drawMathieu(id, d.mathieu, s),
+  'chart-decay': (id, d, s) => whole.drawDecayFit(id, d.csv, d.fit, s),
+  'chart-sea': (id, d, s) => whole.drawSeaRecord(id, d.sim, s),
+  'chart-prob-hist': (id, d, s) => whole.drawAngleHistogram(id, d.p, s),
+  'chart-prob-exceed': (id, d, s) => whole.drawExceedance(id, d.p, s),
+  'chart-prob-conv': (id, d, s) => whole.drawConvergence(id, d.p, s),
+  'chart-rollstats': (id, d, s) => whole.drawRollMaxima(id, d.r, s),
 };
 
 /** Draw chart `id` from `data` (null: the placeholder `empty`). Errors go to the console. */
@@ -63,6 +80,11 @@ export function draw(id, data, empty) {
   const scale = fit(canvas);
   if (scale === null) return; // hidden: drawn when shown
   if (!data) { placeholder(canvas, empty, scale); return; }
+  if (WHOLE.has(id) && !whole) {
+    placeholder(canvas, 'Drawing…', scale);
+    loadWhole().then(() => redraw(id), (e) => placeholder(canvas, `This chart could not be drawn: ${e && e.message ? e.message : e}`, scale));
+    return;
+  }
   try {
     drawers[id](id, data, scale);
   } catch (e) {

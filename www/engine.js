@@ -1,6 +1,10 @@
-// The page's workers. The WebAssembly module is compiled once here and the compiled
+// The page's workers. The WebAssembly modules are compiled once here and the compiled
 // WebAssembly.Module is posted to every worker (www/worker.js), which instantiates it: no
-// worker fetches or compiles anything. No SharedArrayBuffer, no special headers. A worker
+// worker fetches or compiles anything. Two modules of the same core (scripts/build-wasm.sh):
+// the first (pkg/first/: statics, simulate, sweeps, estimates), which every worker gets at
+// once, and the whole one (pkg/: also the criteria, the analyses, the sea-state statistics),
+// compiled on the first job that needs it (the worker asks: `need-extras`) and then posted
+// to every worker that asks. No SharedArrayBuffer, no special headers. A worker
 // can be made before the module is compiled (given the compile's promise): it loads its
 // script meanwhile and gets the module when it is there.
 // The first jobs of each worker leave User Timing marks and measures on the page's timeline
@@ -26,7 +30,21 @@ export function setHullFile(file) {
 export async function compileCore() {
   const early = await globalThis.heelwaveBoot?.compiled;
   if (early) return early;
-  const url = new URL('./pkg/heelwave_bg.wasm', import.meta.url);
+  return compileUrl(new URL('./pkg/first/heelwave_bg.wasm', import.meta.url));
+}
+
+let extras = null;
+/**
+ * The whole module (pkg/: every export of the core), compiled once, on first demand: for the
+ * jobs and charts the first module leaves out.
+ */
+export function compileExtras() {
+  // A failed compile (the network gone) is tried again on the next demand.
+  extras ??= compileUrl(new URL('./pkg/heelwave_bg.wasm', import.meta.url)).catch((e) => { extras = null; throw e; });
+  return extras;
+}
+
+async function compileUrl(url) {
   if (WebAssembly.compileStreaming) {
     try {
       return await WebAssembly.compileStreaming(fetch(url));
@@ -95,6 +113,15 @@ export class Engine {
     this.sendHullFile();
   }
 
+  /** Post the whole module to this worker (it asked: a job the first module cannot run). */
+  #sendExtras() {
+    const worker = this.worker;
+    compileExtras().then(
+      (module) => { if (this.worker === worker && !this.dead) worker.postMessage({ type: 'init-extras', module }); },
+      (e) => { if (this.worker === worker) this.#failAll(new Error(`the core could not be compiled: ${e?.message ?? e}`)); },
+    );
+  }
+
   /** Post the current hull file to this worker unless it has it already. */
   sendHullFile() {
     if (this.dead || !hullFile || this.sentHull === hullFile) return;
@@ -126,6 +153,7 @@ export class Engine {
     if (m.type === 'init-error') { this.#failAll(new Error(`the core could not start in a worker: ${m.message}`)); return; }
     if (m.type === 'loaded') { measure(`hw:${this.name} script`, [this.made, m.t]); return; }
     if (m.type === 'ready') { measure(`hw:${this.name} init`, m.span); return; }
+    if (m.type === 'need-extras') { this.#sendExtras(); return; }
     const job = this.jobs.get(m.id);
     if (!job) return;
     if (m.type === 'progress') { job.onProgress?.(m.done, m.total); return; }

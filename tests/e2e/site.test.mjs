@@ -59,7 +59,8 @@ test('the site folder holds every file the service worker precaches, with their 
     'frame-guard.js', 'form.js', 'messages.js', 'runs.js', 'results.js', 'downloads.js', 'session.js', 'schema.js',
     'units.js', 'state.js', 'hullfile.js', 'analyses.js', 'charts.js', 'glossary.js', 'guided.js', 'officer.js', 'officer-ui.js',
     'model.html', 'help-figure.svg',
-    'pkg/heelwave.js', 'pkg/heelwave_bg.wasm', 'manifest.webmanifest', 'favicon.svg',
+    'pkg/heelwave.js', 'pkg/heelwave_bg.wasm', 'pkg/first/heelwave.js', 'pkg/first/heelwave_bg.wasm',
+    'manifest.webmanifest', 'favicon.svg',
     'icons/icon-192.png', 'icons/icon-512.png', 'icons/maskable-192.png', 'icons/maskable-512.png',
     'hulls/dtmb5415.hull.json', 'hulls/box_barge.hull.json', 'hulls/wigley.hull.json']) {
     assert.ok(urls.includes(need), `precached: ${need}`);
