@@ -41,6 +41,22 @@ dir=$profile
 [ "$profile" = dev ] && dir=debug
 first=$(pin first_out_dir)
 staged="$target_dir/first-module"
+# The two feature sets share the crate's output file, so cargo compiles and links the crate
+# again at each switch (a few minutes each): when nothing the modules are built from changed
+# since the last run (the sources, hulls, manifests, lock file, pins and rustc, by content),
+# and both modules are there, the builds are skipped (build-site.sh runs this script too).
+key=$( { rustc -V; cat pins.toml Cargo.toml Cargo.lock;
+  find src hulls -type f | LC_ALL=C sort | xargs sha256sum; } | sha256sum | cut -c1-16)
+keyfile="$target_dir/wasm-modules.key"
+if [ -f "$keyfile" ] && [ "$(cat "$keyfile")" = "$key" ] && [ -f "$out/heelwave_bg.wasm" ] \
+  && [ -f "$first/heelwave_bg.wasm" ] && [ -z "$install_pid" ]; then
+  log "the wasm modules in $out and $first are up to date (key $key)"
+  mkdir -p www/hulls
+  cp hulls/*.hull.json www/hulls/
+  if [ -d scripts/node_modules/marked ]; then node scripts/render-docs.mjs www; fi
+  exit 0
+fi
+rm -f "$keyfile"
 log "building the page's first wasm module (cargo, $profile, $target, --no-default-features)"
 if ! cargo build --lib $flag --target "$target" --no-default-features; then
   [ -n "$install_pid" ] && kill "$install_pid" 2>/dev/null
@@ -69,6 +85,7 @@ wasm-bindgen --target "$(pin target)" --no-typescript --out-dir "$HW_ROOT/$out" 
   "$target_dir/$target/$dir/heelwave.wasm"
 wasm-bindgen --target "$(pin target)" --no-typescript --out-dir "$HW_ROOT/$first" \
   "$staged/heelwave.wasm"
+echo "$key" >"$keyfile"
 mkdir -p www/hulls
 cp hulls/*.hull.json www/hulls/
 # The model's description for the page's help links (generated, like www/hulls; the site build

@@ -1,6 +1,7 @@
 // heelwave page: start-up and wiring. The WebAssembly core's first module (pkg/first: what
-// the first answer needs; engine.js loads the whole module, pkg/, when asked) is compiled once here; this
-// thread uses it for the schema, the unit conversions and the charts, and workers
+// the first answer needs; engine.js and charts.js load the whole module, pkg/, when asked) is
+// compiled once here; this thread uses it for the schema, the unit conversions and the
+// charts, and workers
 // (engine.js, worker.js) run every computation so the page never freezes. The parts:
 // form.js (reading and writing the form, the URL), messages.js (status line, messages next
 // to the fields), runs.js (the statics, simulations and sweeps in workers), results.js

@@ -1,7 +1,7 @@
 // Start-up as early as the page allows (a classic script in <head>, run while the page's
 // modules are still loading): the core's compile (WebAssembly.compileStreaming of the
-// preloaded .wasm of the first module, pkg/first/) and the two workers of the statics and the first run, which load their
-// script meanwhile. The page's modules (app.js through engine.js) take both over:
+// preloaded .wasm of the first module, pkg/first/) and the two workers of the statics and
+// the first run, which load their script meanwhile. The page's modules (app.js through engine.js) take both over:
 // window.heelwaveBoot = { compiled, workers: [{ worker, made, messages, error }] }; what a
 // worker says before engine.js listens is kept in `messages`. A framed page (frame-guard.js)
 // starts nothing. Without this script (or where it cannot start) engine.js does it all itself.
