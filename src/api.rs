@@ -40,7 +40,9 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<(Ship, Vec<Strin
 
 /// `heelwave hydrostatics`.
 pub fn hydrostatics(scenario: &Scenario, read: HullReader) -> Result<HydrostaticsOut> {
-    let Inputs { ship, notes, .. } = crate::resolve::resolve(scenario, read)?;
+    let inputs = crate::resolve::resolve(scenario, read)?;
+    crate::budget::estimate("hydrostatics", &inputs, Work::Statics)?.check()?;
+    let Inputs { ship, notes, .. } = inputs;
     let (_, table) = hydrostatics::hydrostatics(&ship)?;
     Ok(HydrostaticsOut {
         table,
@@ -91,6 +93,7 @@ pub fn heeling_in(
     shared: Option<&SharedSetup>,
 ) -> Result<HeelingOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
+    crate::budget::estimate("heeling", &inputs, Work::Heeling)?.check()?;
     let st = match shared {
         Some(shared) => shared.for_scenario(scenario).stability(&inputs.ship)?,
         None => hydrostatics::stability(&inputs.ship)?,
@@ -111,6 +114,7 @@ pub fn heeling_in(
 /// criterion's scenario run in still water and in the scenario's wave.
 pub fn criteria(scenario: &Scenario, time_domain: bool, read: HullReader) -> Result<CriteriaOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
+    crate::budget::estimate("criteria", &inputs, Work::Criteria { time_domain })?.check()?;
     let fluid = &inputs.ship;
     // The report shows KG as loaded and its free-surface correction: evaluate from the
     // solid KG with the moment.
@@ -750,7 +754,13 @@ pub fn estimate(
     let omegas;
     let work = match command {
         "hydrostatics" => Work::Statics,
-        "heeling" => Work::Gz { points: 0 },
+        "heeling" => Work::Heeling,
+        "criteria" => Work::Criteria {
+            time_domain: options
+                .get("time_domain")
+                .and_then(serde_json::Value::as_bool)
+                .unwrap_or(false),
+        },
         "gz" => {
             let r: GzRequest = opts(options, "gz options")?;
             r.check(GZ_LIMITS)?;
@@ -824,7 +834,7 @@ pub fn estimate(
             return Err(Error::option(
                 "command",
                 format!("\"{}\"", crate::error::user_text(other)),
-                "must be one of hydrostatics, gz, heeling, simulate, spectrum, sweep, sweep-positions, probability, roll-stats, gm-wave, gz-wave, coefficients, rao, mathieu",
+                "must be one of hydrostatics, gz, heeling, criteria, simulate, spectrum, sweep, sweep-positions, probability, roll-stats, gm-wave, gz-wave, coefficients, rao, mathieu",
             ))
         }
     };

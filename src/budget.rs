@@ -43,16 +43,39 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// panels of the coarse DTMB 5415 (`BENCHMARKS.md`), 17 ns a panel, rounded up to cover the
 /// rest of a right-hand-side evaluation.
 pub const PANEL_SECONDS: f64 = 20e-9;
-/// Seconds of one 2D section solve of strip theory (about 24 segments) on the reference core,
-/// with its share of the frequency's Froude–Krylov integrals: `coefficients` of DTMB 5415 at
-/// 121 frequencies takes 2.6 s at zero speed and 4.5 s at 7.8 m/s (21 and 37 ms a frequency
-/// of 26 solves, 2026-12-18); the radiation-only table of the memory fit 0.9 ms a solve.
-pub const STRIP_SOLVE_SECONDS: f64 = 1.5e-3;
+/// Seconds of one influence pair of a 2D section solve beside its Green-function terms (the
+/// Rankine parts, the assembly, the share of the LU) on the reference core. With
+/// [`GREEN_TERM_SECONDS`], from a loaded 2-core machine's solves (`examples/budget_fit.rs`:
+/// 1.5 µs a pair and 34 ns a term, from 2.1 µs a pair at 19 terms to 4.5 µs at 90) scaled
+/// to the reference core's 0.75 µs a pair at about 30 terms (DTMB 5415's 121 frequencies
+/// at zero speed in 2.6 s, 2026-12-18, `BENCHMARKS.md`).
+pub const PAIR_SECONDS: f64 = 0.45e-6;
+/// Seconds of one term of E1 in the wave Green function (a complex multiply-divide and its
+/// test): see [`PAIR_SECONDS`].
+pub const GREEN_TERM_SECONDS: f64 = 10e-9;
+/// Seconds of one Froude–Krylov quadrature point (an exponential, a sine and cosine, four
+/// complex accumulations, its share of the subdivision) on the reference core: 90–105 ns
+/// measured on a loaded 2-core machine in deep subdivision, 50 ns on the reference core from
+/// `coefficients --omega 5:10:0.1` on DTMB 5415 (179 s, 3.3e9 points: issue 28).
+pub const FK_POINT_SECONDS: f64 = 50e-9;
 /// Strips of the strip-theory model and its transom section: solves per frequency.
 pub const STRIP_SOLVES_PER_FREQUENCY: f64 = 26.0;
 /// Pressure integrals of the still-water stability (equilibrium, GZ on a 1° grid to past the
 /// vanishing angle, deck-edge immersion).
 pub const STABILITY_INTEGRALS: f64 = 1000.0;
+/// Pressure integrals of the free-floating equilibrium and its hydrostatic table
+/// (`hydrostatics::hydrostatics`): `hydrostatics` itself, and what the estimate computes for
+/// the motion periods and the wetted pieces. Counted (`work_count`): 44–53 on the built-in
+/// hulls, coarse and fine.
+pub const EQUILIBRIUM_INTEGRALS: f64 = 50.0;
+/// Pressure integrals of `heeling` (the still-water stability to the vanishing angle, the
+/// lever's angles). Counted: 745 (box barge), 882–885 (DTMB 5415 coarse, fine), 1 838
+/// (Wigley, whose curve is longer).
+pub const HEELING_INTEGRALS: f64 = 1300.0;
+/// Pressure integrals of `criteria` (the GZ curve, the weather criterion, the Level 1
+/// checks of the second generation: GM and GZ in waves). Counted: 1 150 (box barge),
+/// 1 626–1 635 (DTMB 5415 coarse, fine), 2 454 (Wigley).
+pub const CRITERIA_INTEGRALS: f64 = 1800.0;
 /// Pressure integrals of one balance in sinkage and trim at a fixed heel (Newton with a
 /// finite-difference Jacobian).
 pub const BALANCE_INTEGRALS: f64 = 15.0;
@@ -135,6 +158,15 @@ pub struct Estimate {
     pub frequencies: usize,
     /// 2D section solves of strip theory.
     pub strip_solves: f64,
+    /// Influence pairs of those solves' source systems (Σ (n + m)² over the sections, n hull
+    /// and m lid segments), what their Rankine parts and assembly cost.
+    pub influence_pairs: f64,
+    /// Terms of the exponential integral E1 the wave Green function of those solves
+    /// evaluates (series terms, continued-fraction steps): more as the wave number grows.
+    pub green_function_terms: f64,
+    /// Quadrature points of the Froude–Krylov integrals over the wetted mesh: 7 a piece,
+    /// each piece halved until k·size ≤ 0.5 (up to 4 096 pieces a panel in short waves).
+    pub fk_points: f64,
     /// The scenario fields and options that set the cost.
     pub fields: Vec<String>,
 }
@@ -188,6 +220,14 @@ pub enum Work<'a> {
         /// Length of each realisation after the start-up (s).
         record_s: f64,
     },
+    /// `heeling`: the still-water stability and the lever.
+    Heeling,
+    /// `criteria`: the stability rules' statics, and with `time_domain` the weather
+    /// criterion's two runs (still water, the scenario's wave).
+    Criteria {
+        /// The `--time-domain` runs.
+        time_domain: bool,
+    },
     /// `coefficients` or `rao` at these frequencies, `rao --time-domain` with a run at each.
     Frequencies {
         /// Wave frequencies (rad/s).
@@ -202,8 +242,28 @@ pub enum Work<'a> {
 /// The motion periods of a resolved case (s): roll, heave and pitch without added mass (so
 /// shorter than the real ones), from the upright hydrostatics.
 fn motion_periods(inputs: &Inputs) -> Result<[f64; 3]> {
+    Ok(upright(inputs)?.0)
+}
+
+/// The motion periods (s, [`motion_periods`]), GM (m) and mean draught (m) of the upright
+/// equilibrium.
+fn upright(inputs: &Inputs) -> Result<([f64; 3], f64, f64)> {
     let (_, table) = hydrostatics::hydrostatics(&inputs.ship)?;
-    Ok(periods_of(&inputs.ship, &table))
+    Ok((periods_of(&inputs.ship, &table), table.gmt_m, table.draft_m))
+}
+
+/// The encounter period (s) the integrator resolves: the wave's, lengthened by e^(kT/5) for
+/// a wave of number k (rad/m) that decays over the draught T (m) before it reaches the hull's
+/// bottom: the wave's forcing is about e^(−kT) of its surface value, and the fifth-order
+/// step-size law takes steps (tolerance / forcing)^(1/5) long. Without it a 10 rad/s wave
+/// on the box barge was priced 7.6 times the evaluations its run made.
+fn resolved_encounter_period(inputs: &Inputs, te: Option<f64>, draft: f64) -> Option<f64> {
+    let representative = inputs
+        .sea
+        .as_ref()
+        .map(|s| s.representative_wave(inputs.ship.g));
+    let k = inputs.wave.as_ref().or(representative.as_ref()).map_or(0.0, |w| w.k);
+    te.map(|t| t * (k * draft.max(0.0) / 5.0).exp())
 }
 
 /// The encounter period (s) of the scenario's wave at its speed, None in still water or when
@@ -232,20 +292,6 @@ fn sea_factor(inputs: &Inputs) -> f64 {
     })
 }
 
-/// Frequencies the coefficient source is evaluated at for an irregular sea's diffraction
-/// (`sea::excitation`); 0 without one.
-fn sea_frequencies(inputs: &Inputs) -> usize {
-    use crate::sea::excitation::{EXACT_COMPONENTS, GRID_FREQUENCIES};
-    inputs.sea.as_ref().map_or(0, |s| {
-        let n = s.sea.components.components.len();
-        if n <= EXACT_COMPONENTS {
-            n
-        } else {
-            GRID_FREQUENCIES
-        }
-    })
-}
-
 /// Simulated time (s) of the shared start-up: ramp and settling (six encounter periods) and
 /// the onset window (1.25 more), or the still-water lead.
 fn startup_s(te: Option<f64>) -> f64 {
@@ -253,21 +299,6 @@ fn startup_s(te: Option<f64>) -> f64 {
     match te {
         Some(te) => (RAMP_PERIODS + SETTLE_PERIODS + 1.25) * te,
         None => STILL_WATER_LEAD_S,
-    }
-}
-
-/// Strip-theory frequencies of the radiation memory's fit (`radiation::HeavePitchMemory`):
-/// its table at zero speed and the encounter frequency once more at zero speed for the
-/// speed part of the damping; 0 with constant radiation or panel-code coefficients (read,
-/// not computed). Measured: the default regular-wave `simulate` takes 1.17–1.29 s with
-/// memory against 0.12 s without (quiet machine, native), where this prices 46 × 26 solves,
-/// 1.8 s (the table's solves skip the Froude–Krylov integral the price includes).
-fn memory_frequencies(inputs: &Inputs) -> f64 {
-    let strip = inputs.hydrodynamics == crate::hydro_source::Hydrodynamics::Strip;
-    if strip && inputs.radiation == crate::radiation::Radiation::Memory {
-        crate::radiation::TABLE_FREQUENCIES as f64 + 1.0
-    } else {
-        0.0
     }
 }
 
@@ -284,7 +315,180 @@ fn memory_steps(inputs: &Inputs) -> f64 {
 /// of `examples/memory_sea_run.rs`: 22 334 right-hand sides against 18 974, 1.18×).
 const MEMORY_STEP_FACTOR: f64 = 1.18;
 
-/// Estimate what `work` costs on the resolved `inputs` of command `command`.
+/// The strip-theory work of a command: the section solves at each encounter frequency,
+/// their Green-function terms, and the Froude–Krylov integrals at each wave number.
+struct StripWork<'a> {
+    inputs: &'a Inputs,
+    /// Sizes of the wetted pieces at the equilibrium (`hydrodynamics::fk_piece_sizes`),
+    /// found on the first strip-theory frequency priced.
+    sizes: Option<Vec<f64>>,
+    /// The sections' influence pairs (`StripModel::influence_pairs`) and B/2 + T (m) of the
+    /// widest and deepest section, for the Green function's price.
+    pairs_size: Option<(f64, f64)>,
+    solves: f64,
+    pairs: f64,
+    green_terms: f64,
+    fk_points: f64,
+}
+
+impl<'a> StripWork<'a> {
+    fn new(inputs: &'a Inputs) -> StripWork<'a> {
+        StripWork {
+            inputs,
+            sizes: None,
+            pairs_size: None,
+            solves: 0.0,
+            pairs: 0.0,
+            green_terms: 0.0,
+            fk_points: 0.0,
+        }
+    }
+
+    /// The strip model's sections and the wetted pieces, cut once (the equilibrium and a
+    /// cut a strip: no 2D solve, no quadrature).
+    fn statics(&mut self) -> Result<()> {
+        if self.sizes.is_none() {
+            let ship = &self.inputs.ship;
+            let model = crate::hydrodynamics::StripModel::new(ship)?;
+            self.sizes = Some(crate::hydrodynamics::fk_piece_sizes(&ship.body, &model.pose()));
+            let half_beam = model.stations().iter().map(|s| 0.5 * s.beam).fold(0.0, f64::max);
+            let draft = model.stations().iter().map(|s| s.draft).fold(0.0, f64::max);
+            self.pairs_size = Some((model.influence_pairs(), half_beam + draft));
+        }
+        Ok(())
+    }
+
+    /// Every section solved at encounter frequency `sigma` (rad/s; the strip model's floor
+    /// applied as it does).
+    fn sections_at(&mut self, sigma: f64) -> Result<()> {
+        self.statics()?;
+        let (pairs, size) = self.pairs_size.unwrap_or((0.0, 0.0));
+        let sigma = sigma.max(crate::hydrodynamics::StripOptions::default().min_encounter_frequency);
+        let k = sigma * sigma / self.inputs.ship.g;
+        self.solves += STRIP_SOLVES_PER_FREQUENCY;
+        self.pairs += pairs;
+        self.green_terms += pairs * green_terms_per_pair(k * size);
+        Ok(())
+    }
+
+    /// One Froude–Krylov integral at wave number `k` (rad/m).
+    fn froude_krylov_at(&mut self, k: f64) -> Result<()> {
+        self.statics()?;
+        let sizes = self.sizes.as_deref().unwrap_or(&[]);
+        self.fk_points += crate::hydrodynamics::fk_points_at(sizes, k);
+        Ok(())
+    }
+
+    /// `StripModel::coefficients` at wave frequency `omega` (rad/s), speed `speed` (m/s) and
+    /// heading: the sections at the encounter frequency, the Froude–Krylov integral at the
+    /// wave number and the Haskind one at the encounter wave number.
+    fn coefficients_at(&mut self, omega: f64, speed: f64, heading: f64) -> Result<()> {
+        let g = self.inputs.ship.g;
+        let we = crate::waves::encounter_frequency(omega, speed, heading, g).abs();
+        let floor = crate::hydrodynamics::StripOptions::default().min_encounter_frequency;
+        self.sections_at(we)?;
+        self.froude_krylov_at(omega * omega / g)?;
+        self.froude_krylov_at(we.max(floor).powi(2) / g)
+    }
+
+    /// `StripModel::diffraction` at wave frequency `omega`: as [`Self::coefficients_at`]
+    /// without the Haskind integral.
+    fn diffraction_at(&mut self, omega: f64, heading: f64) -> Result<()> {
+        let g = self.inputs.ship.g;
+        let we = crate::waves::encounter_frequency(omega, self.inputs.speed, heading, g).abs();
+        self.sections_at(we)?;
+        self.froude_krylov_at(omega * omega / g)
+    }
+
+    /// The set-up's strip theory of a time-domain case (`hydro_source::time_domain_from`):
+    /// the coefficients at the regular wave (or the sea's representative one) at the
+    /// scenario's speed, or in still water at the natural roll frequency √(g·GM)/kxx (GM at
+    /// least 0.05 m) at zero speed, and at speed the zero-speed ones at the encounter
+    /// frequency (sections cached, two more Froude–Krylov integrals); an irregular sea's
+    /// diffraction frequencies; the radiation memory's table.
+    fn case_setup(&mut self, gm: f64) -> Result<()> {
+        let inputs = self.inputs;
+        if inputs.hydrodynamics != crate::hydro_source::Hydrodynamics::Strip {
+            return Ok(());
+        }
+        let (g, heading) = (inputs.ship.g, inputs.heading());
+        let representative = inputs.sea.as_ref().map(|s| s.representative_wave(g));
+        let wave = inputs.wave.as_ref().or(representative.as_ref());
+        match wave {
+            Some(w) => {
+                self.coefficients_at(w.omega, inputs.speed, w.heading)?;
+                if inputs.speed > 0.0 {
+                    let we = w.encounter_frequency(inputs.speed);
+                    let floor = crate::hydrodynamics::StripOptions::default().min_encounter_frequency;
+                    let kk = we.max(floor).powi(2) / g;
+                    self.froude_krylov_at(we * we / g)?;
+                    self.froude_krylov_at(kk)?;
+                }
+            }
+            None => {
+                let omega_roll = (g * gm.max(0.05)).sqrt() / inputs.ship.kxx;
+                self.coefficients_at(omega_roll, 0.0, PI)?;
+            }
+        }
+        if let Some(sea) = &inputs.sea {
+            for w in sea_diffraction_frequencies(sea) {
+                self.diffraction_at(w, heading)?;
+            }
+        }
+        if inputs.radiation == crate::radiation::Radiation::Memory {
+            let scale = (g / inputs.ship.hull.lpp_m).sqrt();
+            let (lo, hi) = crate::radiation::TABLE_BAND;
+            let n = crate::radiation::TABLE_FREQUENCIES;
+            for i in 0..n {
+                let w = (lo + (hi - lo) * i as f64 / (n - 1) as f64) * scale;
+                self.sections_at(w)?;
+            }
+            if let Some(w) = wave {
+                self.sections_at(w.encounter_frequency(inputs.speed))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The frequencies (rad/s) an irregular sea's diffraction is computed at
+/// (`sea::excitation`): each component's own, or [`GRID_FREQUENCIES`] evenly over the band.
+///
+/// [`GRID_FREQUENCIES`]: crate::sea::excitation::GRID_FREQUENCIES
+fn sea_diffraction_frequencies(sea: &crate::sea_state::SeaInput) -> Vec<f64> {
+    use crate::sea::excitation::{EXACT_COMPONENTS, GRID_FREQUENCIES};
+    let omegas: Vec<f64> = sea.sea.components.components.iter().map(|c| c.omega).collect();
+    if omegas.len() <= EXACT_COMPONENTS {
+        return omegas;
+    }
+    let lo = omegas.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = omegas.iter().copied().fold(0.0, f64::max);
+    let m = GRID_FREQUENCIES;
+    (0..m)
+        .map(|i| lo + (hi - lo) * i as f64 / (m - 1) as f64)
+        .collect()
+}
+
+/// Terms of E1 per influence pair of a 2D section solve at x = K (B/2 + T) (K = σ²/g,
+/// 1/m; B/2 + T of the widest and deepest section, m): `18 + 18 ln(1 + x)` up to x = 60,
+/// then `92 (60/x)^0.7`. Why this form: the arguments K·(Y + i|X|) of a section's pairs
+/// spread over |z| ≤ about 2x; the power series near the negative real axis and the
+/// continued fraction elsewhere take more terms as |z| grows towards the asymptotic
+/// radius 40, beyond which the asymptotic series takes fewer. Fitted to the counts of 48
+/// solves (4 meshes: DTMB 5415 coarse and fine, box barge, Wigley; σ 0.2 to 12 rad/s,
+/// `examples/budget_fit.rs`, `BENCHMARKS.md`): within 0.75–1.3 of every one.
+pub fn green_terms_per_pair(x: f64) -> f64 {
+    if x <= 60.0 {
+        18.0 + 18.0 * x.max(0.0).ln_1p()
+    } else {
+        92.0 * (60.0 / x).powf(0.7)
+    }
+}
+
+/// Estimate what `work` costs on the resolved `inputs` of command `command`. The mesh's
+/// own statics come first: when the pressure integrals of the equilibrium alone (what the
+/// estimate itself takes to find the periods and the wetted pieces) are above the limit,
+/// the estimate stops there, before any of them is computed.
 pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estimate> {
     let panels = inputs.ship.hull.mesh.panel_count();
     let mut e = Estimate {
@@ -293,15 +497,41 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
         limit_s: limit_s(),
         ..Estimate::default()
     };
+    let floor = EQUILIBRIUM_INTEGRALS * panels as f64 * PANEL_SECONDS;
+    if floor > e.limit_s {
+        e.pressure_integrals = EQUILIBRIUM_INTEGRALS;
+        e.seconds = floor;
+        e.within_limit = false;
+        e.fields.push(format!("hull ({panels} panels)"));
+        return Ok(e);
+    }
     let mut field = |f: &str| e.fields.push(f.to_string());
     let te = encounter_period(inputs);
-    let strip = inputs.hydrodynamics == crate::hydro_source::Hydrodynamics::Strip;
+    let mut strip = StripWork::new(inputs);
     let mut integrals = 0.0;
-    let mut solves = 0.0;
     let mut evaluations = 0.0;
     let (mut runs, mut simulated, mut shortest, mut frequencies) = (0, 0.0, None, 0);
     match work {
-        Work::Statics => integrals += STABILITY_INTEGRALS / 2.0,
+        Work::Statics => integrals += EQUILIBRIUM_INTEGRALS,
+        Work::Heeling => integrals += HEELING_INTEGRALS,
+        Work::Criteria { time_domain } => {
+            integrals += CRITERIA_INTEGRALS;
+            if time_domain {
+                // The gust in still water and in the scenario's wave, each a simulate.
+                field("--time-domain");
+                let one = estimate(command, inputs, Work::Simulate)?;
+                let runs_of = if inputs.wave.is_some() { 2.0 } else { 1.0 };
+                integrals += runs_of * one.pressure_integrals;
+                evaluations += runs_of * one.evaluations;
+                strip.solves += runs_of * one.strip_solves;
+                strip.pairs += runs_of * one.influence_pairs;
+                strip.green_terms += runs_of * one.green_function_terms;
+                strip.fk_points += runs_of * one.fk_points;
+                runs += runs_of as usize;
+                simulated += runs_of * one.simulated_s;
+                shortest = one.shortest_period_s;
+            }
+        }
         Work::Gz { points } => {
             integrals += STABILITY_INTEGRALS + points as f64 * BALANCE_INTEGRALS;
             if points > 0 {
@@ -317,8 +547,9 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             field("--heel-max / --heel-step (heel_max_deg / heel_step_deg)");
         }
         Work::Simulate | Work::Sweep { .. } => {
-            let motions = motion_periods(inputs)?;
-            let (rate, period) = evaluation_rate_at(motions, te, &inputs.solver);
+            let (motions, gm, draft) = upright(inputs)?;
+            let resolved = resolved_encounter_period(inputs, te, draft);
+            let (rate, period) = evaluation_rate_at(motions, resolved, &inputs.solver);
             shortest = Some(period);
             let roll_period = motions[0];
             let (branches, each) = match work {
@@ -337,11 +568,7 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             simulated = startup_s(te) + branches as f64 * each;
             evaluations = rate * simulated * memory_steps(inputs);
             integrals += STABILITY_INTEGRALS + evaluations * sea_factor(inputs);
-            if strip && te.is_some() {
-                solves += STRIP_SOLVES_PER_FREQUENCY;
-                solves += sea_frequencies(inputs) as f64 * STRIP_SOLVES_PER_FREQUENCY;
-            }
-            solves += memory_frequencies(inputs) * STRIP_SOLVES_PER_FREQUENCY;
+            strip.case_setup(gm)?;
             if inputs.sea.is_some() {
                 field("sea_state.component_count");
             }
@@ -353,8 +580,9 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             }
         }
         Work::Probability { seeds, .. } | Work::RollStats { seeds, .. } => {
-            let motions = motion_periods(inputs)?;
-            let (rate, period) = evaluation_rate_at(motions, te, &inputs.solver);
+            let (motions, gm, draft) = upright(inputs)?;
+            let resolved = resolved_encounter_period(inputs, te, draft);
+            let (rate, period) = evaluation_rate_at(motions, resolved, &inputs.solver);
             shortest = Some(period);
             let (record, branches, each) = match work {
                 Work::Probability {
@@ -372,10 +600,7 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
             simulated = seeds as f64 * (startup_s(te) + record + branches as f64 * each);
             evaluations = rate * simulated * memory_steps(inputs);
             integrals += STABILITY_INTEGRALS + evaluations * sea_factor(inputs);
-            if strip {
-                solves += sea_frequencies(inputs) as f64 * STRIP_SOLVES_PER_FREQUENCY;
-            }
-            solves += memory_frequencies(inputs) * STRIP_SOLVES_PER_FREQUENCY;
+            strip.case_setup(gm)?;
             for f in ["sea_state.component_count", "solver.rtol", "solver.atol"] {
                 field(f);
             }
@@ -387,15 +612,18 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
         } => {
             frequencies = omegas.len();
             field("--omega (omega.from, omega.to, omega.step)");
+            let heading = inputs.heading();
             if by_strip {
-                solves += omegas.len() as f64 * STRIP_SOLVES_PER_FREQUENCY;
+                for &w in omegas {
+                    strip.coefficients_at(w, inputs.speed, heading)?;
+                }
             }
             integrals += STABILITY_INTEGRALS / 2.0;
             if time_domain {
                 // Each run: its own case (stability, coefficients at its frequency) and the
                 // start-up plus RUN_PERIODS encounter periods at its own encounter frequency.
                 field("--time-domain");
-                let (g, v, mu) = (inputs.ship.g, inputs.speed, inputs.heading());
+                let (g, v, mu) = (inputs.ship.g, inputs.speed, heading);
                 let periods = crate::analysis::rao_time_domain::RUN_PERIODS + startup_s(Some(1.0));
                 let motions = motion_periods(inputs)?;
                 for &w in omegas {
@@ -411,21 +639,35 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
                     evaluations += rate * periods * te;
                     integrals += STABILITY_INTEGRALS;
                     if by_strip {
-                        solves += STRIP_SOLVES_PER_FREQUENCY;
+                        strip.coefficients_at(w, v, heading)?;
                     }
                 }
                 integrals += evaluations;
             }
         }
     }
+    if strip.fk_points > 0.0 || strip.solves > 0.0 {
+        // The estimate's own equilibrium for the wetted pieces.
+        integrals += EQUILIBRIUM_INTEGRALS;
+    }
+    if strip.solves > 0.0 {
+        e.fields
+            .push("the wave frequencies of strip theory (its price grows with the wave number)".into());
+    }
     e.pressure_integrals = integrals;
     e.evaluations = evaluations;
-    e.strip_solves = solves;
+    e.strip_solves = strip.solves;
+    e.influence_pairs = strip.pairs;
+    e.green_function_terms = strip.green_terms;
+    e.fk_points = strip.fk_points;
     e.runs = runs;
     e.simulated_s = simulated;
     e.shortest_period_s = shortest;
     e.frequencies = frequencies;
-    e.seconds = integrals * panels as f64 * PANEL_SECONDS + solves * STRIP_SOLVE_SECONDS;
+    e.seconds = integrals * panels as f64 * PANEL_SECONDS
+        + strip.pairs * PAIR_SECONDS
+        + strip.green_terms * GREEN_TERM_SECONDS
+        + strip.fk_points * FK_POINT_SECONDS;
     e.within_limit = e.seconds <= e.limit_s;
     Ok(e)
 }
@@ -457,8 +699,15 @@ impl Estimate {
         ));
         if self.strip_solves > 0.0 {
             parts.push(format!(
-                "{} strip-theory section solves",
-                n(self.strip_solves)
+                "{} strip-theory section solves with {} Green-function terms",
+                n(self.strip_solves),
+                n(self.green_function_terms)
+            ));
+        }
+        if self.fk_points > 0.0 {
+            parts.push(format!(
+                "{} Froude–Krylov quadrature points",
+                n(self.fk_points)
             ));
         }
         Err(Error::TooMuchWork(format!(

@@ -56,6 +56,7 @@ pub mod setup;
 pub mod ship;
 pub mod simulation;
 pub mod waves;
+pub mod work_count;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

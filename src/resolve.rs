@@ -80,7 +80,17 @@ fn lent_hull(scenario: &Scenario) -> Option<Arc<Hull>> {
 pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
     scenario.validate()?;
     let hull = scenario.load_hull(read)?;
-    let (ship, notes) = scenario.ship(hull)?;
+    let (ship, mut notes) = scenario.ship(hull)?;
+    check_weights(scenario, &ship)?;
+    if let Some(sea) = &scenario.sea_state {
+        let unused = sea.unused_fields();
+        if !unused.is_empty() {
+            notes.push(format!(
+                "{} not used: explicit sea_state.components give the sea by themselves",
+                unused.join(", ")
+            ));
+        }
+    }
     let g = ship.g;
     let h = &scenario.heeling;
     let cause = match &h.cause {
@@ -215,6 +225,108 @@ pub fn heeling_cause(
     }
     m.shape = crate::heeling_causes::TimeShape::Step { onset_s: 0.0 };
     Ok(m)
+}
+
+/// The weights a scenario moves, lifts or crowds against the ship they are aboard: none may
+/// outweigh the displacement (it is part of it), a weight moved across moves within the
+/// hull's breadth, a lifted load sits aboard (above the keel, within the breadth) and the
+/// boom head above the keel. Messages name the user's field, in tonnes and metres.
+fn check_weights(scenario: &Scenario, ship: &Ship) -> Result<()> {
+    use crate::error::shown_number as n;
+    let delta_t = ship.mass / 1000.0;
+    let (lo, hi) = ship.hull.mesh.bounds();
+    let breadth = hi.y - lo.y;
+    let heavier = |field: &str, value: f64, what: String| -> Result<()> {
+        Err(Error::field(
+            field,
+            n(value),
+            format!(
+                "{what} is not less than the displacement of {} t it is part of",
+                n(delta_t)
+            ),
+        ))
+    };
+    let crowd = &scenario.criteria;
+    let crowding_used = scenario.criteria.passenger_ship
+        || scenario.heeling.cause.as_ref().map(|c| c.kind) == Some(CauseKind::Crowding);
+    if let (true, Some(c)) = (crowding_used, crowd.crowding()) {
+        let t = c.persons * c.mass_per_person_kg / 1000.0;
+        if t.is_finite() && t >= delta_t {
+            heavier(
+                "criteria.crowding_persons",
+                c.persons,
+                format!(
+                    "{} persons of {} kg ({} t)",
+                    n(c.persons),
+                    n(c.mass_per_person_kg),
+                    n(t)
+                ),
+            )?;
+        }
+        if c.transverse_shift_m.abs() > breadth {
+            return Err(Error::field(
+                "criteria.crowding_shift_m",
+                n(c.transverse_shift_m),
+                format!(
+                    "moves the passengers farther than the hull's breadth of {} m",
+                    n(breadth)
+                ),
+            ));
+        }
+    }
+    let Some(cause) = &scenario.heeling.cause else {
+        return Ok(());
+    };
+    let field = |name: &str| format!("heeling.cause.{name}");
+    match cause.kind {
+        CauseKind::WeightShift | CauseKind::CraneLift => {
+            if let Some(w) = cause.weight_t.filter(|w| w.is_finite() && *w >= delta_t) {
+                heavier(&field("weight_t"), w, format!("a weight of {} t", n(w)))?;
+            }
+        }
+        _ => return Ok(()),
+    }
+    if cause.kind == CauseKind::WeightShift {
+        if let Some(d) = cause.transverse_m.filter(|d| d.abs() > breadth) {
+            return Err(Error::field(
+                &field("transverse_m"),
+                n(d),
+                format!(
+                    "moves the weight farther than the hull's breadth of {} m",
+                    n(breadth)
+                ),
+            ));
+        }
+        return Ok(());
+    }
+    for (name, v, what) in [
+        ("boom_head_height_m", cause.boom_head_height_m, "the boom head"),
+        ("load_kg_m", cause.load_kg_m, "the load's centre"),
+    ] {
+        if let Some(z) = v.filter(|z| *z < lo.z) {
+            return Err(Error::field(
+                &field(name),
+                n(z),
+                format!(
+                    "puts {what} {} m below the keel (heights are above the baseline, the keel at {} m)",
+                    n(lo.z - z),
+                    n(lo.z)
+                ),
+            ));
+        }
+    }
+    if let Some(y) = cause.load_y_m.filter(|y| *y < lo.y || *y > hi.y) {
+        return Err(Error::field(
+            &field("load_y_m"),
+            n(y),
+            format!(
+                "puts the load outside the hull (its breadth spans y = {} to {} m): the load is lifted from aboard",
+                n(lo.y),
+                n(hi.y)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The regular wave of a scenario's `wave` under gravity `g` (m/s²): its height (given, or

@@ -302,6 +302,90 @@ impl SeaState {
         s.map(Some).map_err(in_group)
     }
 
+    /// The sea's waves against the breaking limit the regular wave is held to
+    /// ([`BREAKING_STEEPNESS`](crate::scenario::BREAKING_STEEPNESS), H/λ = 1/7, in the same
+    /// words as `wave.height_m`): a spectrum's significant wave (Hs against the peak
+    /// wavelength λp = g Tp²/2π), then every component (height 2a against its wavelength
+    /// 2πg/ω²; for a spectrum, named by `sea_state.hs_m` and the band that set it).
+    fn check_breaking(
+        &self,
+        components: &WaveComponents,
+        spectrum: Option<&Spectrum>,
+        g: f64,
+    ) -> Result<()> {
+        use crate::error::shown_number as n;
+        let limit = crate::scenario::BREAKING_STEEPNESS;
+        if let Some(sp) = spectrum {
+            let tp = sp.tp();
+            let lambda_p = g * tp * tp / (2.0 * std::f64::consts::PI);
+            let steep = self.hs_m / lambda_p;
+            if steep > limit {
+                return Err(Error::field(
+                    "sea_state.hs_m",
+                    self.hs_m,
+                    format!(
+                        "gives a significant steepness Hs/λp = {steep:.3} at the peak period {} s (λp = {} m), above the breaking limit 1/7 ≈ 0.143",
+                        n(tp),
+                        n(lambda_p)
+                    ),
+                ));
+            }
+        }
+        for (i, c) in components.components.iter().enumerate() {
+            let lambda = 2.0 * std::f64::consts::PI / c.k;
+            let steep = 2.0 * c.amplitude / lambda;
+            if steep <= limit {
+                continue;
+            }
+            return Err(match spectrum {
+                None => Error::field(
+                    &format!("sea_state.components[{i}].amplitude_m"),
+                    self.components.get(i).map_or(c.amplitude, |c| c.amplitude_m),
+                    format!(
+                        "gives steepness H/λ = {steep:.3} at {} rad/s (λ = {} m), above the breaking limit 1/7 ≈ 0.143",
+                        n(c.omega),
+                        n(lambda)
+                    ),
+                ),
+                Some(_) => Error::field(
+                    "sea_state.hs_m",
+                    self.hs_m,
+                    format!(
+                        "puts a component of height {} m at {} rad/s (λ = {} m) into the band, steepness H/λ = {steep:.3}, above the breaking limit 1/7 ≈ 0.143: lower hs_m or widen sea_state.omega_min_rad_s … omega_max_rad_s",
+                        n(2.0 * c.amplitude),
+                        n(c.omega),
+                        n(lambda)
+                    ),
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// The fields of the group that do not apply to its `spectrum` and were changed from
+    /// their defaults: with explicit components, the spectrum's fields (`hs_m`, `tp_s`, …),
+    /// which the sea ignores; for the notes.
+    pub fn unused_fields(&self) -> Vec<&'static str> {
+        if self.spectrum != SpectrumName::Components {
+            return Vec::new();
+        }
+        let d = SeaState::default();
+        [
+            ("sea_state.hs_m", self.hs_m != d.hs_m),
+            ("sea_state.tp_s", self.tp_s != d.tp_s),
+            ("sea_state.tz_s", self.tz_s != d.tz_s),
+            ("sea_state.gamma", self.gamma != d.gamma),
+            ("sea_state.sigma_a", self.sigma_a != d.sigma_a),
+            ("sea_state.sigma_b", self.sigma_b != d.sigma_b),
+            ("sea_state.component_count", self.component_count != d.component_count),
+            ("sea_state.omega_min_rad_s", self.omega_min_rad_s != d.omega_min_rad_s),
+            ("sea_state.omega_max_rad_s", self.omega_max_rad_s != d.omega_max_rad_s),
+        ]
+        .into_iter()
+        .filter_map(|(f, changed)| changed.then_some(f))
+        .collect()
+    }
+
     /// Resolve the group under gravity `g` (m/s²): the spectrum discretised with the seed, or
     /// the explicit components (degrees → radians), and the heading.
     pub fn resolve(&self, g: f64) -> Result<SeaInput> {
@@ -338,6 +422,7 @@ impl SeaState {
                 best.omega
             }
         };
+        self.check_breaking(&components, spectrum.as_ref(), g)?;
         let sea = IrregularSea::new(components, self.heading_deg.to_radians()).map_err(in_group)?;
         Ok(SeaInput {
             sea,

@@ -34,7 +34,8 @@
 //!   gives, including bulbs, submerged pieces and demi-hulls; what it cannot handle (open
 //!   meshes, separate submerged loops) is refused with the station named.
 //!
-//! Depends on: `hull`, `hydrostatics`, `pressure`, `ship`, nalgebra.
+//! Depends on: `hull`, `hydrostatics`, `pressure`, `ship`, `work_count` (the quadrature
+//! points), nalgebra.
 
 pub mod cut;
 pub mod rao;
@@ -136,8 +137,9 @@ pub fn froude_krylov(
     let mut ws = Workspace::default();
     let gp = pose.g_earth();
     let mut f = [Complex::new(0.0, 0.0); 3];
+    let mut points = 0u64;
     for_each_wetted(body, pose, &StillWater, &mut ws, |t| {
-        fk_triangle(
+        points += fk_triangle(
             &[t[0] - gp, t[1] - gp, t[2] - gp],
             gp.z,
             k,
@@ -146,6 +148,7 @@ pub fn froude_krylov(
             &mut f,
         );
     });
+    crate::work_count::add_fk_points(points);
     let s = rho * g;
     [f[0] * s, f[1] * s, f[2] * s]
 }
@@ -172,26 +175,24 @@ fn fk_triangle(
     cos_mu: f64,
     depth: u32,
     out: &mut [Complex<f64>; 3],
-) {
-    let size = (r[1] - r[0])
-        .norm()
-        .max((r[2] - r[1]).norm())
-        .max((r[0] - r[2]).norm());
-    if k * size > 0.5 && depth < 6 {
+) -> u64 {
+    let size = fk_piece_size(r);
+    if k * size > 0.5 && depth < FK_MAX_DEPTH {
         let m = [
             (r[0] + r[1]) * 0.5,
             (r[1] + r[2]) * 0.5,
             (r[2] + r[0]) * 0.5,
         ];
+        let mut points = 0;
         for t in [
             [r[0], m[0], m[2]],
             [m[0], r[1], m[1]],
             [m[2], m[1], r[2]],
             [m[0], m[1], m[2]],
         ] {
-            fk_triangle(&t, zg, k, cos_mu, depth + 1, out);
+            points += fk_triangle(&t, zg, k, cos_mu, depth + 1, out);
         }
-        return;
+        return points;
     }
     let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
     let mut acc = Complex::new(0.0, 0.0);
@@ -223,6 +224,55 @@ fn fk_triangle(
     out[0] -= acc * s.x;
     out[1] -= acc * s.z;
     out[2] -= acc_r[2] * s.x - acc_r[0] * s.z;
+    FK_POINTS_PER_PIECE
+}
+
+/// Deepest subdivision of a Froude–Krylov piece (each level halves its edges).
+pub const FK_MAX_DEPTH: u32 = 6;
+/// Quadrature points of one undivided Froude–Krylov piece (Dunavant's 7-point rule).
+pub const FK_POINTS_PER_PIECE: u64 = 7;
+
+/// The size of a Froude–Krylov piece: its longest edge (m).
+fn fk_piece_size(r: &[Vector3<f64>; 3]) -> f64 {
+    (r[1] - r[0])
+        .norm()
+        .max((r[2] - r[1]).norm())
+        .max((r[0] - r[2]).norm())
+}
+
+/// The sizes (longest edges, m) of the wetted pieces of `body` at `pose` in still water,
+/// sorted: what [`fk_points_at`] counts the Froude–Krylov quadrature from, without
+/// evaluating it (one pass over the mesh, a pressure integral's work).
+pub fn fk_piece_sizes(body: &BodyMesh, pose: &Pose) -> Vec<f64> {
+    let mut ws = Workspace::default();
+    let mut sizes = Vec::new();
+    for_each_wetted(body, pose, &StillWater, &mut ws, |t| {
+        sizes.push(fk_piece_size(t));
+    });
+    sizes.sort_by(f64::total_cmp);
+    sizes
+}
+
+/// Quadrature points [`froude_krylov`] evaluates at wave number `k` (rad/m) on wetted
+/// pieces of the (sorted) `sizes`: a piece is halved until k·size ≤ 0.5, at most
+/// [`FK_MAX_DEPTH`] times, so one of size s takes 7·4^d points, d = ⌈log₂(2ks)⌉ clamped to
+/// [0, 6]. Exact (not a fit): the same rule the integral follows, counted by binary search.
+pub fn fk_points_at(sizes: &[f64], k: f64) -> f64 {
+    let mut points = 0.0;
+    let mut below = 0; // pieces counted so far (all of size ≤ the last bound)
+    for d in 0..=FK_MAX_DEPTH {
+        // Pieces that stop at depth d: k·s/2^d ≤ 0.5 (every piece at the deepest level).
+        let upto = if d == FK_MAX_DEPTH {
+            sizes.len()
+        } else {
+            let halving = f64::from(1u32 << d);
+            sizes.partition_point(|&s| k * (s / halving) <= 0.5)
+        };
+        let n = upto.saturating_sub(below);
+        points += n as f64 * (FK_POINTS_PER_PIECE as f64) * 4f64.powi(d as i32);
+        below = below.max(upto);
+    }
+    points
 }
 
 /// The ship at its equilibrium as strip theory and the RAOs see it.

@@ -29,7 +29,8 @@
 //! Limits: K = ∞ (φ = 0 on z = 0, G = ln r − ln r₁) gives the infinite-frequency added mass
 //! and no damping; the zero-frequency heave added mass of a 2D section is infinite
 //! (logarithmically), so K = 0 is refused.
-//! Depends on: `special` (E1), nalgebra (complex LU).
+//! Depends on: `special` (E1), `work_count` (the solves and their E1 terms), nalgebra
+//! (complex LU).
 
 use super::special::f_and_h;
 use crate::{Error, Result};
@@ -210,6 +211,7 @@ impl Section2d {
                 "2D heave radiation: K = {k} 1/m: the zero-frequency heave added mass of a section is infinite; K must be > 0"
             )));
         }
+        let terms_before = super::special::terms_on_this_thread();
         let infinite = k.is_infinite();
         let n = self.hull.len();
         let lid: &[Segment] = if infinite { &[] } else { &self.lid };
@@ -243,6 +245,9 @@ impl Section2d {
             }
             a[(n + l, n + l)] -= C::new(2.0 * PI, 0.0);
         }
+        crate::work_count::add_section_solve(
+            super::special::terms_on_this_thread() - terms_before,
+        );
         let sigma = a.lu().solve(&rhs).ok_or_else(|| {
             Error::NoConvergence(format!(
                 "2D heave radiation: singular source system at K = {k} 1/m"

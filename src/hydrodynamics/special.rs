@@ -11,8 +11,25 @@
 //! Depends on: nalgebra's `Complex` (num-complex).
 
 use nalgebra::Complex;
+use std::cell::Cell;
 
 type C = Complex<f64>;
+
+thread_local! {
+    /// Terms evaluated on this thread (series terms, continued-fraction steps, asymptotic
+    /// terms): the work unit the budget prices the Green function in (`work_count`). A
+    /// thread-local cell, not an atomic, because it is bumped once per evaluation of E1.
+    static TERMS: Cell<u64> = const { Cell::new(0) };
+}
+
+fn count_terms(n: u64) {
+    TERMS.with(|t| t.set(t.get() + n));
+}
+
+/// Terms of E1 evaluated on this thread so far (see `work_count`).
+pub fn terms_on_this_thread() -> u64 {
+    TERMS.with(Cell::get)
+}
 
 /// Euler–Mascheroni constant γ.
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
@@ -52,15 +69,18 @@ fn region(z: C) -> Region {
 fn series_tail(z: C) -> C {
     let mut term = C::new(1.0, 0.0);
     let mut sum = C::new(0.0, 0.0);
+    let mut terms = 0;
     for n in 1..400 {
         let nf = n as f64;
         term *= -z / nf; // (−z)^n / n!
         let add = term / nf;
         sum += add;
+        terms = n;
         if add.norm_sqr() <= 1e-34 * sum.norm_sqr().max(1e-300) {
             break;
         }
     }
+    count_terms(terms);
     sum
 }
 
@@ -72,7 +92,9 @@ fn fraction_scaled(z: C) -> C {
     let mut c = C::new(1.0 / tiny, 0.0);
     let mut d = C::new(1.0, 0.0) / b;
     let mut h = d;
+    let mut steps = 0;
     for i in 1..5000 {
+        steps = i;
         let an = -((i * i) as f64);
         b += 2.0;
         d = C::new(1.0, 0.0) / (an * d + b);
@@ -83,6 +105,7 @@ fn fraction_scaled(z: C) -> C {
             break;
         }
     }
+    count_terms(steps);
     h
 }
 
@@ -91,7 +114,9 @@ fn asymptotic_scaled(z: C) -> C {
     let mut term = C::new(1.0, 0.0) / z;
     let mut sum = term;
     let mut last = term.norm_sqr();
+    let mut terms = 1;
     for n in 1..200 {
+        terms = n + 1;
         let next = term * (-(n as f64)) / z;
         let nn = next.norm_sqr();
         if nn >= last {
@@ -104,6 +129,7 @@ fn asymptotic_scaled(z: C) -> C {
             break;
         }
     }
+    count_terms(terms);
     sum
 }
 

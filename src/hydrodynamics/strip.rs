@@ -207,6 +207,18 @@ impl StripModel {
         &self.stations
     }
 
+    /// Σ (n + m)² over the sections solved at each frequency (n hull and m lid segments):
+    /// the influence pairs of their source systems, what a frequency's 2D work scales with
+    /// (`budget`).
+    pub fn influence_pairs(&self) -> f64 {
+        self.stations
+            .iter()
+            .chain(self.transom.iter())
+            .filter_map(|st| st.section.as_ref())
+            .map(|s| ((s.hull.len() + s.lid.len()) as f64).powi(2))
+            .sum()
+    }
+
     /// The equilibrium pose the sections were cut at.
     pub fn pose(&self) -> Pose {
         self.pose

@@ -4,7 +4,7 @@
 //! reference (a test holds the two to 1e-10, and `Model::plain_integral` runs whole cases on
 //! the plain one).
 //! Depends on: `pressure` (pose, loads, workspace), `hull::BodyMesh`, `waves`, `fast_math`,
-//! nalgebra.
+//! `work_count`, nalgebra.
 
 use super::{Loads, Pose, Workspace};
 use crate::fast_math::{
@@ -95,6 +95,7 @@ pub fn wave_loads(
     rho_g: f64,
     ws: &mut Workspace,
 ) -> Loads {
+    crate::work_count::add_panel_visits(mesh.triangles.len());
     // |kζ| ≤ k a at every midpoint: the shortest exact e^x for this wave (`SmallExp`).
     let bound = wave.k * (wave.amplitude * wave.ramp(t)).abs();
     if bound <= Exp9::RANGE {

@@ -18,7 +18,7 @@
 //! [`lean_wave`] holds the fast path in a regular wave ([`wave_loads`]). The mesh they read,
 //! [`BodyMesh`], is built in `hull::body_mesh`.
 //! Depends on: `hull` (body mesh, clipping), `waves`, `fast_math` (through `lean_wave`),
-//! nalgebra.
+//! `work_count` (the panels visited), nalgebra.
 
 pub mod lean_wave;
 
@@ -153,6 +153,7 @@ pub fn for_each_wetted<S: FreeSurface>(
     ws: &mut Workspace,
     mut f: impl FnMut(&[Vector3<f64>; 3]),
 ) {
+    crate::work_count::add_panel_visits(mesh.triangles.len());
     let r = pose.rotation();
     let g = pose.g_earth();
     ws.earth.clear();
