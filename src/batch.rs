@@ -353,6 +353,26 @@ fn check_grid(grid: &[Axis]) -> std::result::Result<u64, String> {
                 crate::error::user_text(&a.field)
             ));
         }
+        // Each field once, and none inside another: a second axis on the same field (or on
+        // a group holding it) would overwrite the first's values in every case.
+        if let Some(b) = grid.iter().take_while(|b| !std::ptr::eq(*b, a)).find(|b| {
+            b.field == a.field
+                || a.field.starts_with(&format!("{}.", b.field))
+                || b.field.starts_with(&format!("{}.", a.field))
+        }) {
+            return Err(if b.field == a.field {
+                format!(
+                    "grid field `{}` is named twice: give each field once, with all its values",
+                    crate::error::user_text(&a.field)
+                )
+            } else {
+                format!(
+                    "grid fields `{}` and `{}` overlap (one holds the other): give each field once",
+                    crate::error::user_text(&b.field),
+                    crate::error::user_text(&a.field)
+                )
+            });
+        }
         n = n
             .checked_mul(a.values.len() as u64)
             .filter(|&n| n <= MAX_GRID_CASES)
@@ -761,6 +781,14 @@ mod tests {
             a = serde_json::to_string(&vec![0; 300]).unwrap()
         );
         assert!(why(&big).contains("more than 10000000 cases"));
+        assert!(why(
+            r#"{"id":"g","grid":[{"field":"scenario.duration_s","values":[10]},{"field":"scenario.duration_s","values":[20]}]}"#
+        )
+        .contains("`scenario.duration_s` is named twice"));
+        assert!(why(
+            r#"{"id":"g","grid":[{"field":"scenario.wave","values":[{}]},{"field":"scenario.wave.omega_rad_s","values":[0.5]}]}"#
+        )
+        .contains("overlap"));
         assert!(why(
             r#"{"id":"g","scenario":{"hull":"x"},"grid":[{"field":"scenario.hull.name","values":[1]}]}"#
         )

@@ -941,3 +941,69 @@ fn byte_order_mark_at_the_start_of_a_scenario_is_accepted() {
     let (code, _, err) = run(&["hydrostatics".to_string(), p], "");
     assert_eq!(code, 0, "{err}");
 }
+
+/// Issue 28: fields checked against each other, not one by one. Each case was accepted
+/// before (and diverged later or gave a number for an impossible ship); each now exits
+/// non-zero at once with one line naming the user's field.
+#[test]
+fn fields_are_checked_against_each_other() {
+    let cases: Vec<(&str, &str, &str)> = vec![
+        (
+            "Hs 30 m at Tp 1 s",
+            r#"{"sea_state":{"hs_m":30,"tp_s":1}}"#,
+            "`sea_state.hs_m`",
+        ),
+        (
+            "Hs 30 m at Tp 10 s",
+            r#"{"sea_state":{"hs_m":30,"tp_s":10}}"#,
+            "breaking limit 1/7",
+        ),
+        (
+            "a 50 m component at 10 rad/s",
+            r#"{"sea_state":{"spectrum":"components","components":[{"amplitude_m":50,"omega_rad_s":10}]}}"#,
+            "`sea_state.components[0].amplitude_m`",
+        ),
+        (
+            "a band of 9.9–10 rad/s carrying Hs 4 m",
+            r#"{"sea_state":{"hs_m":4,"tp_s":10,"omega_min_rad_s":9.9,"omega_max_rad_s":10}}"#,
+            "omega_min_rad_s",
+        ),
+        (
+            "a weight shifted heavier than the ship",
+            r#"{"heeling":{"cause":{"kind":"weight_shift","weight_t":1e6,"transverse_m":5}}}"#,
+            "`heeling.cause.weight_t`",
+        ),
+        (
+            "a weight shifted farther than the breadth",
+            r#"{"heeling":{"cause":{"kind":"weight_shift","weight_t":10,"transverse_m":500}}}"#,
+            "`heeling.cause.transverse_m`",
+        ),
+        (
+            "50 000 t of passengers",
+            r#"{"heeling":{"cause":{"kind":"crowding"}},"criteria":{"crowding_persons":666667,"crowding_shift_m":5}}"#,
+            "`criteria.crowding_persons`",
+        ),
+        (
+            "a crane head 100 m below the keel",
+            r#"{"heeling":{"cause":{"kind":"crane_lift","weight_t":10,"load_kg_m":5,"load_y_m":0,"boom_head_height_m":-100,"outreach_m":10}}}"#,
+            "`heeling.cause.boom_head_height_m`",
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (name, scenario, needle) in &cases {
+        let (code, out, err) = run(&["heeling".to_string(), "-".to_string()], scenario);
+        let line = err.trim_end();
+        if code == 0 || !out.is_empty() || line.lines().count() != 1 || !line.contains(needle) {
+            failures.push(format!("{name}: exit {code}, stderr `{line}`, lacks `{needle}`?"));
+        }
+    }
+    // Spectrum fields beside explicit components are named in the notes, not ignored.
+    let (code, out, err) = run(
+        &["hydrostatics".to_string(), "-".to_string()],
+        r#"{"sea_state":{"spectrum":"components","hs_m":6,"components":[{"amplitude_m":1,"omega_rad_s":0.5}]}}"#,
+    );
+    if code != 0 || !out.contains("sea_state.hs_m not used") {
+        failures.push(format!("hs_m beside components: exit {code}, {err}, notes lack it"));
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
