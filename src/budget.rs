@@ -262,7 +262,11 @@ fn resolved_encounter_period(inputs: &Inputs, te: Option<f64>, draft: f64) -> Op
         .sea
         .as_ref()
         .map(|s| s.representative_wave(inputs.ship.g));
-    let k = inputs.wave.as_ref().or(representative.as_ref()).map_or(0.0, |w| w.k);
+    let k = inputs
+        .wave
+        .as_ref()
+        .or(representative.as_ref())
+        .map_or(0.0, |w| w.k);
     te.map(|t| t * (k * draft.max(0.0) / 5.0).exp())
 }
 
@@ -350,8 +354,15 @@ impl<'a> StripWork<'a> {
         if self.sizes.is_none() {
             let ship = &self.inputs.ship;
             let model = crate::hydrodynamics::StripModel::new(ship)?;
-            self.sizes = Some(crate::hydrodynamics::fk_piece_sizes(&ship.body, &model.pose()));
-            let half_beam = model.stations().iter().map(|s| 0.5 * s.beam).fold(0.0, f64::max);
+            self.sizes = Some(crate::hydrodynamics::fk_piece_sizes(
+                &ship.body,
+                &model.pose(),
+            ));
+            let half_beam = model
+                .stations()
+                .iter()
+                .map(|s| 0.5 * s.beam)
+                .fold(0.0, f64::max);
             let draft = model.stations().iter().map(|s| s.draft).fold(0.0, f64::max);
             self.pairs_size = Some((model.influence_pairs(), half_beam + draft));
         }
@@ -363,7 +374,8 @@ impl<'a> StripWork<'a> {
     fn sections_at(&mut self, sigma: f64) -> Result<()> {
         self.statics()?;
         let (pairs, size) = self.pairs_size.unwrap_or((0.0, 0.0));
-        let sigma = sigma.max(crate::hydrodynamics::StripOptions::default().min_encounter_frequency);
+        let sigma =
+            sigma.max(crate::hydrodynamics::StripOptions::default().min_encounter_frequency);
         let k = sigma * sigma / self.inputs.ship.g;
         self.solves += STRIP_SOLVES_PER_FREQUENCY;
         self.pairs += pairs;
@@ -419,7 +431,8 @@ impl<'a> StripWork<'a> {
                 self.coefficients_at(w.omega, inputs.speed, w.heading)?;
                 if inputs.speed > 0.0 {
                     let we = w.encounter_frequency(inputs.speed);
-                    let floor = crate::hydrodynamics::StripOptions::default().min_encounter_frequency;
+                    let floor =
+                        crate::hydrodynamics::StripOptions::default().min_encounter_frequency;
                     let kk = we.max(floor).powi(2) / g;
                     self.froude_krylov_at(we * we / g)?;
                     self.froude_krylov_at(kk)?;
@@ -457,7 +470,13 @@ impl<'a> StripWork<'a> {
 /// [`GRID_FREQUENCIES`]: crate::sea::excitation::GRID_FREQUENCIES
 fn sea_diffraction_frequencies(sea: &crate::sea_state::SeaInput) -> Vec<f64> {
     use crate::sea::excitation::{EXACT_COMPONENTS, GRID_FREQUENCIES};
-    let omegas: Vec<f64> = sea.sea.components.components.iter().map(|c| c.omega).collect();
+    let omegas: Vec<f64> = sea
+        .sea
+        .components
+        .components
+        .iter()
+        .map(|c| c.omega)
+        .collect();
     if omegas.len() <= EXACT_COMPONENTS {
         return omegas;
     }
@@ -651,8 +670,9 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
         integrals += EQUILIBRIUM_INTEGRALS;
     }
     if strip.solves > 0.0 {
-        e.fields
-            .push("the wave frequencies of strip theory (its price grows with the wave number)".into());
+        e.fields.push(
+            "the wave frequencies of strip theory (its price grows with the wave number)".into(),
+        );
     }
     e.pressure_integrals = integrals;
     e.evaluations = evaluations;

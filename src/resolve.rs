@@ -300,7 +300,11 @@ fn check_weights(scenario: &Scenario, ship: &Ship) -> Result<()> {
         return Ok(());
     }
     for (name, v, what) in [
-        ("boom_head_height_m", cause.boom_head_height_m, "the boom head"),
+        (
+            "boom_head_height_m",
+            cause.boom_head_height_m,
+            "the boom head",
+        ),
         ("load_kg_m", cause.load_kg_m, "the load's centre"),
     ] {
         if let Some(z) = v.filter(|z| *z < lo.z) {

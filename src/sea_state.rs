@@ -377,9 +377,18 @@ impl SeaState {
             ("sea_state.gamma", self.gamma != d.gamma),
             ("sea_state.sigma_a", self.sigma_a != d.sigma_a),
             ("sea_state.sigma_b", self.sigma_b != d.sigma_b),
-            ("sea_state.component_count", self.component_count != d.component_count),
-            ("sea_state.omega_min_rad_s", self.omega_min_rad_s != d.omega_min_rad_s),
-            ("sea_state.omega_max_rad_s", self.omega_max_rad_s != d.omega_max_rad_s),
+            (
+                "sea_state.component_count",
+                self.component_count != d.component_count,
+            ),
+            (
+                "sea_state.omega_min_rad_s",
+                self.omega_min_rad_s != d.omega_min_rad_s,
+            ),
+            (
+                "sea_state.omega_max_rad_s",
+                self.omega_max_rad_s != d.omega_max_rad_s,
+            ),
         ]
         .into_iter()
         .filter_map(|(f, changed)| changed.then_some(f))

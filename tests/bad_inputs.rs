@@ -994,7 +994,9 @@ fn fields_are_checked_against_each_other() {
         let (code, out, err) = run(&["heeling".to_string(), "-".to_string()], scenario);
         let line = err.trim_end();
         if code == 0 || !out.is_empty() || line.lines().count() != 1 || !line.contains(needle) {
-            failures.push(format!("{name}: exit {code}, stderr `{line}`, lacks `{needle}`?"));
+            failures.push(format!(
+                "{name}: exit {code}, stderr `{line}`, lacks `{needle}`?"
+            ));
         }
     }
     // Spectrum fields beside explicit components are named in the notes, not ignored.
@@ -1003,7 +1005,9 @@ fn fields_are_checked_against_each_other() {
         r#"{"sea_state":{"spectrum":"components","hs_m":6,"components":[{"amplitude_m":1,"omega_rad_s":0.5}]}}"#,
     );
     if code != 0 || !out.contains("sea_state.hs_m not used") {
-        failures.push(format!("hs_m beside components: exit {code}, {err}, notes lack it"));
+        failures.push(format!(
+            "hs_m beside components: exit {code}, {err}, notes lack it"
+        ));
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -60,7 +60,9 @@ fn measure(command: &str, scenario: &Value, options: &Value) -> (Estimate, Count
 fn within_2x(what: &str, case: &str, estimated: f64, counted: f64, failures: &mut Vec<String>) {
     let ratio = estimated / counted;
     let ok = (estimated == 0.0 && counted == 0.0) || (0.5..=2.0).contains(&ratio);
-    eprintln!("{case}: {what}: estimated {estimated:.4e}, counted {counted:.4e} (ratio {ratio:.3})");
+    eprintln!(
+        "{case}: {what}: estimated {estimated:.4e}, counted {counted:.4e} (ratio {ratio:.3})"
+    );
     if !ok {
         failures.push(format!(
             "{case}: {what}: estimated {estimated:.4e}, counted {counted:.4e} (ratio {ratio:.3})"
@@ -198,10 +200,19 @@ fn commands_are_refused_before_any_work_starts() {
     let wave = json!({"wave": {"omega_rad_s": 0.6283, "steepness": 0.02}});
     let sea = json!({"sea_state": {}});
     let runs: Vec<(&str, Box<dyn Fn() -> bool>)> = vec![
-        ("hydrostatics", Box::new(|| api::hydrostatics(&s, None).is_err())),
+        (
+            "hydrostatics",
+            Box::new(|| api::hydrostatics(&s, None).is_err()),
+        ),
         ("heeling", Box::new(|| api::heeling(&s, None).is_err())),
-        ("criteria", Box::new(|| api::criteria(&s, false, None).is_err())),
-        ("gz", Box::new(|| api::gz(&s, &Default::default(), None).is_err())),
+        (
+            "criteria",
+            Box::new(|| api::criteria(&s, false, None).is_err()),
+        ),
+        (
+            "gz",
+            Box::new(|| api::gz(&s, &Default::default(), None).is_err()),
+        ),
         ("simulate", Box::new(|| api::simulate(&s, None).is_err())),
         (
             "coefficients",
@@ -211,7 +222,10 @@ fn commands_are_refused_before_any_work_starts() {
             "gm-wave",
             Box::new(|| api::gm_wave(&sc(&wave), &Default::default(), None).is_err()),
         ),
-        ("mathieu", Box::new(|| api::mathieu(&sc(&wave), None).is_err())),
+        (
+            "mathieu",
+            Box::new(|| api::mathieu(&sc(&wave), None).is_err()),
+        ),
         (
             "roll-stats",
             Box::new(|| {

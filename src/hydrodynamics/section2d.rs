@@ -245,9 +245,7 @@ impl Section2d {
             }
             a[(n + l, n + l)] -= C::new(2.0 * PI, 0.0);
         }
-        crate::work_count::add_section_solve(
-            super::special::terms_on_this_thread() - terms_before,
-        );
+        crate::work_count::add_section_solve(super::special::terms_on_this_thread() - terms_before);
         let sigma = a.lu().solve(&rhs).ok_or_else(|| {
             Error::NoConvergence(format!(
                 "2D heave radiation: singular source system at K = {k} 1/m"
