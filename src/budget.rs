@@ -16,20 +16,28 @@
 //!   fifth-order integrator; the periods come from the upright hydrostatics;
 //! - in an irregular sea, each of those integrals costs [`IRREGULAR_BASE`] + … times a
 //!   regular wave's (the sea's components and the strip expansion's panels);
-//! - 2D section solves of strip theory, [`STRIP_SOLVE_SECONDS`] each, one per strip and
-//!   frequency.
+//! - strip theory at each frequency: the 2D section solves' influence pairs
+//!   ([`PAIR_SECONDS`]) and their Green-function terms, fitted by wave number
+//!   ([`green_terms_per_pair`], [`GREEN_TERM_SECONDS`]); the Froude–Krylov integrals'
+//!   quadrature points, counted exactly from the wetted pieces' sizes
+//!   (`hydrodynamics::fk_points_at`, [`FK_POINT_SECONDS`]): at 10 rad/s on DTMB 5415 one
+//!   integral is 42 million points, the dearest part of a short-wave frequency.
 //!
-//! `tests/reliability.rs` holds the estimate to the integrator's own count of evaluations
-//! (machine-independent) on cases from a 1.4 s roll period to rtol 1e-8. Nothing in the
+//! `tests/budget.rs` holds every count to the core's own (`work_count`, the integrator's
+//! statistics) within 2× on a grid of frequencies, stiffnesses, meshes and sea bands, and
+//! checks that a refused command did no work; `tests/reliability.rs` holds the
+//! evaluations to the integrator's count on cases from a 1.4 s roll period to rtol 1e-8.
+//! Nothing in the
 //! core allocates in proportion to an input before its command has passed this check: the
 //! sweep's positions and the frequencies are counted before they are listed, and each run's
 //! integrator gets a step allowance (`simulation::step_allowance`, ten times the estimate)
-//! from the same rate.
+//! from the same rate. When the mesh's own equilibrium (what the estimate computes for the
+//! periods and the wetted pieces) is above the limit, the estimate stops before it.
 //! Depends on: `inputs`, `hydrostatics` (the upright table), `simulation` (the start-up's
 //! length and its evaluation rate, [`periods_of`], [`evaluation_rate_at`]), `analysis`
-//! (the time-domain RAO's run length), `hydro_source`, `sea::strip` (the panels of the
-//! strip expansion), `sea::excitation`, `radiation` (the memory fit's table), `waves`, serde,
-//! `error`.
+//! (the time-domain RAO's run length), `hydro_source`, `hydrodynamics` (the strip model's
+//! sections, the Froude–Krylov pieces), `sea::strip` (the panels of the strip expansion),
+//! `sea::excitation`, `radiation` (the memory fit's table), `waves`, serde, `error`.
 
 use crate::hydrostatics;
 use crate::inputs::Inputs;

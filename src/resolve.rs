@@ -2,7 +2,8 @@
 //! [`Inputs`]: the hull loaded (a built-in name, a file the CLI reads, or file contents the
 //! page passes), the loading completed from the hull file or assumed (said in the notes) and
 //! checked against the hull, the `hydrodynamics` text parsed once, the roll damping, the
-//! wave built once ([`regular_wave`]), the speed, the heeling moment, the solver options.
+//! wave built once ([`regular_wave`]), the speed, the heeling moment (the weights it moves,
+//! lifts or crowds checked against the displacement and the hull), the solver options.
 //! Every command resolves its scenario here and nowhere else. A hull file already loaded
 //! (the page's registry) is lent to the resolves with [`with_loaded_hull`] instead of being
 //! read and parsed again.

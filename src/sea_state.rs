@@ -4,7 +4,8 @@
 //! with random phases from a seed, or by an explicit list of components. This module is the
 //! serde schema of the group and its checks (each message names the field:
 //! `sea_state.tp_s`, `sea_state.components[2].omega_rad_s`) and its one resolve step into
-//! the core's [`SeaInput`]; the physics is in `sea`.
+//! the core's [`SeaInput`], with the sea's waves held to the regular wave's breaking limit;
+//! the physics is in `sea`.
 //!
 //! Discretisation (`sea::spectrum`): `component_count` components (default 200) over the band
 //! from the spectrum's 0.1 % to its 99 % energy point (or `omega_min_rad_s` …

@@ -387,7 +387,8 @@ fn the_budget_prices_an_irregular_sea_by_its_components_and_the_strip_panels() {
     let null = serde_json::Value::Null;
     let a = api::estimate("simulate", &sea, &null, None).unwrap();
     let b = api::estimate("simulate", &regular, &null, None).unwrap();
-    let stability = heelwave::budget::STABILITY_INTEGRALS;
+    // The stability and the estimate's own equilibrium (for strip theory's wetted pieces).
+    let stability = heelwave::budget::STABILITY_INTEGRALS + heelwave::budget::EQUILIBRIUM_INTEGRALS;
     let factor = (a.pressure_integrals - stability) / a.evaluations;
     assert!((factor / priced - 1.0).abs() < 1e-9, "{factor} vs {priced}");
     assert!(((b.pressure_integrals - stability) / b.evaluations - 1.0).abs() < 1e-9);
