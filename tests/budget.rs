@@ -199,7 +199,8 @@ fn commands_are_refused_before_any_work_starts() {
     heelwave::budget::set_limit_s(1e-300).unwrap();
     let wave = json!({"wave": {"omega_rad_s": 0.6283, "steepness": 0.02}});
     let sea = json!({"sea_state": {}});
-    let runs: Vec<(&str, Box<dyn Fn() -> bool>)> = vec![
+    type Refused<'a> = Box<dyn Fn() -> bool + 'a>;
+    let runs: Vec<(&str, Refused)> = vec![
         (
             "hydrostatics",
             Box::new(|| api::hydrostatics(&s, None).is_err()),

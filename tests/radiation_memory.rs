@@ -329,7 +329,7 @@ fn onsets_branch_with_the_memory_states() {
 
 #[test]
 fn the_budget_prices_the_memory_fit_and_its_extra_steps() {
-    use heelwave::budget::{STRIP_SOLVES_PER_FREQUENCY, STRIP_SOLVE_SECONDS};
+    use heelwave::budget::STRIP_SOLVES_PER_FREQUENCY;
     let null = serde_json::Value::Null;
     let of = |json: &str| {
         let s: Scenario = serde_json::from_str(json).unwrap();
@@ -342,13 +342,11 @@ fn the_budget_prices_the_memory_fit_and_its_extra_steps() {
     assert!((memory.strip_solves - constant.strip_solves - table).abs() < 1e-9);
     assert!((memory.evaluations / constant.evaluations - 1.18).abs() < 1e-9);
     // Measured on a quiet machine: 1.17–1.29 s with memory against 0.12 s without, 1.05–1.17 s
-    // more; the priced difference is the table's solves (1.8 s) and the extra steps: not
-    // below the measured difference, and within twice it.
+    // more; the priced difference is the table's solves (priced by their influence pairs and
+    // Green-function terms since issue 28) and the extra steps: within 2× of the measured
+    // difference either way, the budget's rule (`tests/budget.rs`).
     let extra = memory.seconds - constant.seconds;
-    assert!(
-        extra > table * STRIP_SOLVE_SECONDS && extra > 1.17 && extra < 2.0 * 1.05,
-        "{extra} s"
-    );
+    assert!(extra > 0.5 * 1.05 && extra < 2.0 * 1.17, "{extra} s");
     // Without radiation coefficients nothing is fitted (and the run is refused anyway).
     let none = of(r#"{"wave":{},"hydrodynamics":"none"}"#);
     assert_eq!(none.strip_solves, 0.0);
