@@ -529,7 +529,9 @@ pub fn estimate(command: &str, inputs: &Inputs, work: Work<'_>) -> Result<Estima
         e.pressure_integrals = EQUILIBRIUM_INTEGRALS;
         e.seconds = floor;
         e.within_limit = false;
-        e.fields.push(format!("hull ({panels} panels)"));
+        e.fields.push(format!(
+            "hull ({panels} panels; its equilibrium alone, before the rest is estimated)"
+        ));
         return Ok(e);
     }
     let mut field = |f: &str| e.fields.push(f.to_string());
