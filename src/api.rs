@@ -96,7 +96,25 @@ pub fn heeling_in(
         None => hydrostatics::stability(&inputs.ship)?,
     };
     let m = simulation::moment_of(&inputs, &st)?;
+    let mut notes = st.angle_notes();
+    if let (Some(v), Some(s)) = (st.vanishing, m.heeling.static_angle_deg) {
+        let s = s.abs().to_radians();
+        if s > v {
+            notes.push(match st.range_end(s) {
+                Some(e) => format!(
+                    "the static angle {:.1}° lies beyond the dip of GZ: the ship under this lever capsizes only past {:.1}°, the end of that positive range",
+                    s.to_degrees(),
+                    e.to_degrees()
+                ),
+                None => format!(
+                    "the static angle {:.1}° lies beyond the dip of GZ, in a range positive to the end of the computed curve",
+                    s.to_degrees()
+                ),
+            });
+        }
+    }
     Ok(HeelingOut {
+        notes,
         lever_curve: crate::outputs::LeverCurveOut::of(|phi| m.lever_at(phi)),
         heeling: m.heeling,
         gm_m: st.gm,
@@ -331,12 +349,13 @@ pub fn simulate_in(
         },
         notes: case.notes.clone(),
         moment_cause: case.moment_cause.clone(),
-        angle_limits: crate::outputs::AngleLimits::new(
+        angle_limits: crate::outputs::AngleLimits::of_run(
             r.dynamic_angle.map(|d| d.0.to_degrees()),
             r.max_roll.to_degrees(),
             case.stability.deck_edge.map(f64::to_degrees),
             case.downflooding.map(f64::to_degrees),
-            case.stability.vanishing.map(f64::to_degrees),
+            case.range_end.map(f64::to_degrees),
+            r.capsize.map(|_| case.capsize_angle.to_degrees()),
         ),
     })
 }

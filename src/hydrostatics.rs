@@ -3,7 +3,8 @@
 //! cannot lose it), the hydrostatic table, the GZ curve at constant displacement with free
 //! sinkage and trim, the dynamic lever, the vanishing and deck-edge-immersion angles, and the
 //! heeling lever whose energy balance gives a target dynamic angle.
-//! Depends on: `ship`, `pressure`, `hull` (clipping, for section areas), `error`, nalgebra.
+//! Depends on: `ship`, `pressure`, `hull` (the mesh, cut directly for section areas), `error`,
+//! nalgebra.
 
 use crate::pressure::{immersed, pressure_loads, Pose, StillWater, Workspace};
 use crate::ship::Ship;
@@ -346,7 +347,7 @@ pub fn table_at(ship: &Ship, pose: &Pose) -> HydrostaticTable {
     let lpp = ship.hull.lpp_m;
     let draft = depth_at(lpp / 2.0);
     let (lwl, bwl) = waterline_extent(ship, pose);
-    let am = section_area(ship, pose, ap + lpp / 2.0, &mut ws);
+    let am = section_area(ship, pose, ap + lpp / 2.0);
     let bmt = it / im.volume;
     let bml = il / im.volume;
     HydrostaticTable {
@@ -408,28 +409,79 @@ fn waterline_extent(ship: &Ship, pose: &Pose) -> (f64, f64) {
     (x1 - x0, y1 - y0)
 }
 
-/// Immersed area (m²) of the transverse section at hull x = `x_hull` (m) at a pose: the
-/// wetted pieces aft of the section plane, clipped again by it; by the divergence theorem the
-/// cap they leave has area −∫ n_x dS (body x).
-pub fn section_area(ship: &Ship, pose: &Pose, x_hull: f64, ws: &mut Workspace) -> f64 {
+/// Immersed area (m²) of the transverse section at hull x = `x_hull` (m) at a pose: a direct
+/// cut of the hull mesh by the plane x = `x_hull` of the hull frame (square to the baseline),
+/// below the water at that pose (trimmed and heeled).
+///
+/// Each triangle the plane crosses gives one segment of the section's contour, oriented by
+/// the triangle's outward normal (the body on its left), and clipped to the wet side of the
+/// waterline. In coordinates (u, w) of the section plane with w the distance below the
+/// waterline, the area is −∮ u dw (the coordinates are a reflection of (y, z)): the chords
+/// the waterline closes the contour with have dw = 0 and add nothing, so the segments are
+/// summed as they come, without chaining them. A vertex on the plane counts as forward of
+/// it, which is the cut of a plane moved aft by an infinitesimal amount: the contour stays
+/// closed.
+///
+/// (Before, the area came from the divergence theorem on the wetted hull aft of the plane,
+/// which left out the waterplane's share when the ship trims: CM 0.967 for 0.814 on the
+/// DTMB 5415 mesh at 0.83° of trim.)
+pub fn section_area(ship: &Ship, pose: &Pose, x_hull: f64) -> f64 {
     let r = pose.rotation();
     let g = pose.g_earth();
-    let xb = x_hull - ship.lcg;
-    let ex = r * Vector3::x(); // body x axis in Earth axes
-    let mut sx = 0.0;
-    crate::pressure::for_each_wetted(&ship.body, pose, &StillWater, ws, |t| {
-        // Signed distance aft of the plane, along body x.
-        let h = [
-            xb - (t[0] - g).dot(&ex),
-            xb - (t[1] - g).dot(&ex),
-            xb - (t[2] - g).dot(&ex),
-        ];
-        crate::hull::clip::clip_triangle(t, h, |q| {
-            let s = (q[1] - q[0]).cross(&(q[2] - q[0])) * 0.5;
-            sx += s.dot(&ex);
-        });
-    });
-    -sx
+    let mesh = &ship.hull.mesh;
+    // Depth below the water (m) of a hull-frame point: linear, depth = c + a y + b z on the
+    // section plane.
+    let depth = |p: &Vector3<f64>| (g + r * ship.hull_to_body(p)).z;
+    let c = depth(&Vector3::new(x_hull, 0.0, 0.0));
+    let a = depth(&Vector3::new(x_hull, 1.0, 0.0)) - c;
+    let b = depth(&Vector3::new(x_hull, 0.0, 1.0)) - c;
+    let n = a.hypot(b);
+    if n == 0.0 {
+        return 0.0;
+    }
+    // (u, w): w the distance below the waterline, u along it.
+    let uw = |q: [f64; 2]| [(-b * q[0] + a * q[1]) / n, (c + a * q[0] + b * q[1]) / n];
+    let mut sum = 0.0;
+    for i in 0..mesh.triangles.len() {
+        let v = mesh.corners(i);
+        let d = [v[0].x - x_hull, v[1].x - x_hull, v[2].x - x_hull];
+        let mut pts: Vec<[f64; 2]> = Vec::with_capacity(2);
+        for k in 0..3 {
+            let (p, q) = (k, (k + 1) % 3);
+            if (d[p] < 0.0) != (d[q] < 0.0) {
+                let t = d[p] / (d[p] - d[q]);
+                let e = v[p] + (v[q] - v[p]) * t;
+                pts.push([e.y, e.z]);
+            }
+        }
+        if pts.len() != 2 {
+            continue;
+        }
+        // Orient a → b with the outward normal on its right, (t_z, −t_y) along (n_y, n_z).
+        let nrm = (v[1] - v[0]).cross(&(v[2] - v[0]));
+        let (mut p0, mut p1) = (pts[0], pts[1]);
+        let t = [p1[0] - p0[0], p1[1] - p0[1]];
+        if t[1] * nrm.y - t[0] * nrm.z < 0.0 {
+            std::mem::swap(&mut p0, &mut p1);
+        }
+        let (mut q0, mut q1) = (uw(p0), uw(p1));
+        // Clip to w ≥ 0 (wet).
+        match (q0[1] >= 0.0, q1[1] >= 0.0) {
+            (false, false) => continue,
+            (true, true) => {}
+            (w0, _) => {
+                let s = q0[1] / (q0[1] - q1[1]);
+                let cut = [q0[0] + s * (q1[0] - q0[0]), 0.0];
+                if w0 {
+                    q1 = cut;
+                } else {
+                    q0 = cut;
+                }
+            }
+        }
+        sum += 0.5 * (q0[0] + q1[0]) * (q1[1] - q0[1]);
+    }
+    (-sum).max(0.0)
 }
 
 /// Hydrostatics at the free-floating equilibrium without heeling moment.
@@ -457,6 +509,13 @@ pub struct GzCurve {
     pub deck_edge_immersion_deg: Option<f64>,
     /// Upright GMt (m), the initial slope of the curve.
     pub gm_m: f64,
+    /// Angle of loll (deg) when GM < 0: where GZ turns positive; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_of_loll_deg: Option<f64>,
+    /// What the reader must know about the angles (the angle of loll, a GZ that dips below
+    /// zero and rises again); absent when there is nothing to say.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 /// A GZ curve sampled on an even grid, with a natural cubic spline through it so that GZ and
@@ -627,12 +686,80 @@ pub struct Stability {
     pub spline: GzSpline,
     /// Poses along the grid.
     pub poses: Vec<Pose>,
-    /// Vanishing angle (rad).
+    /// Angle of vanishing stability (rad): the end of the positive range of GZ that holds
+    /// the still-water equilibrium (upright, or the angle of loll when GM < 0).
     pub vanishing: Option<f64>,
+    /// Angle of loll (rad): the heel where GZ, negative from upright (GM < 0), turns
+    /// positive; None for a ship stable upright.
+    pub loll: Option<f64>,
+    /// Where GZ is positive again beyond the vanishing angle (rad): its start and its end
+    /// (None when it is still positive at the end of the computed curve).
+    pub regained: Option<(f64, Option<f64>)>,
     /// Deck-edge immersion angle (rad).
     pub deck_edge: Option<f64>,
     /// Upright GMt (m).
     pub gm: f64,
+}
+
+impl Stability {
+    /// End of the positive range of GZ that holds heel `phi` (rad, ≥ 0): the first heel
+    /// beyond it where GZ turns negative; None if GZ stays positive to the end of the curve.
+    pub fn range_end(&self, phi: f64) -> Option<f64> {
+        let sp = &self.spline;
+        if phi >= sp.max_heel() {
+            return None;
+        }
+        let from = phi.max(sp.heel[1] * 1e-3);
+        sp.first_root(from, |p| sp.gz_at(p))
+    }
+
+    /// The capsize angle (rad) of a ship under a constant heeling lever whose still-water
+    /// static angle is `static_angle` (rad, in the lever's direction): the end of the
+    /// positive range of GZ that holds that equilibrium (where the ship would settle), or
+    /// without one the vanishing angle. One definition for `simulate`, `heeling` and the
+    /// criteria: a GZ that dips below zero and rises again before the static angle is
+    /// rolled through, not capsized at. None when GZ never turns negative in the curve.
+    pub fn capsize_range_end(&self, static_angle: Option<f64>) -> Option<f64> {
+        match static_angle.map(f64::abs) {
+            Some(s) if self.vanishing.is_some_and(|v| s > v) => self.range_end(s),
+            _ => self.vanishing,
+        }
+    }
+
+    /// What the reader must know about the angles: the angle of loll, and a GZ that dips
+    /// below zero and rises again (a second positive range), in words.
+    pub fn angle_notes(&self) -> Vec<String> {
+        let mut notes = Vec::new();
+        if let Some(l) = self.loll {
+            notes.push(format!(
+                "GM = {:.3} m is negative: the ship lolls to {:.1}° either side (the angle of loll, where GZ turns positive); the angle of vanishing stability {} is the end of the positive range from the angle of loll",
+                self.gm,
+                l.to_degrees(),
+                self.vanishing
+                    .map_or("(beyond the computed curve)".to_string(), |v| format!(
+                        "{:.1}°",
+                        v.to_degrees()
+                    ))
+            ));
+        } else if self.gm <= 0.0 && self.vanishing.is_none() {
+            notes.push(format!(
+                "GM = {:.3} m and GZ is not positive at any heel of the curve: the ship does not float upright",
+                self.gm
+            ));
+        }
+        if let (Some(v), Some((a, b))) = (self.vanishing, self.regained) {
+            notes.push(format!(
+                "GZ dips below zero at the angle of vanishing stability {:.1}° and is positive again from {:.1}°{}: a heeling moment whose static angle lies in that second range is rolled through the dip (the capsize angle is then the end of that range)",
+                v.to_degrees(),
+                a.to_degrees(),
+                b.map_or(" to the end of the computed curve".to_string(), |b| format!(
+                    " to {:.1}°",
+                    b.to_degrees()
+                ))
+            ));
+        }
+        notes
+    }
 }
 
 /// Compute the still-water stability of `ship`: GZ on a 1° grid from 0 up to just past the
@@ -657,9 +784,10 @@ pub fn stability(ship: &Ship) -> Result<Stability> {
         if vanishing.is_none() && g < 0.0 && gz[i - 1] >= 0.0 && i > 1 {
             vanishing = Some(i);
         }
-        // Go a few degrees past the vanishing angle so the spline covers it well.
+        // Go a few degrees past the vanishing angle so the spline covers it well, and on
+        // while GZ is positive again (a second positive range, followed to its end).
         if let Some(v) = vanishing {
-            if i >= v + 3 && i >= 30 {
+            if i >= v + 3 && i >= 30 && g < 0.0 {
                 break;
             }
         }
@@ -669,12 +797,24 @@ pub fn stability(ship: &Ship) -> Result<Stability> {
         let lo = step * (v - 1) as f64;
         spline.first_root(lo, |p| spline.gz_at(p))
     });
+    // GM < 0: the angle of loll, where GZ (negative from upright) first turns positive.
+    let loll = (spline.gz.len() > 1 && spline.gz[1] < 0.0)
+        .then(|| spline.first_root(spline.heel[1] * 1e-3, |p| spline.gz_at(p)))
+        .flatten();
+    // A second positive range beyond the vanishing angle, within the computed curve.
+    let regained = vanishing.and_then(|v| {
+        let a = spline.first_root(v + 1e-6, |p| spline.gz_at(p))?;
+        let b = spline.first_root(a + 1e-6, |p| spline.gz_at(p));
+        Some((a, b))
+    });
     let deck_edge = deck_edge_immersion(ship, &spline, &poses, &mut ws);
     Ok(Stability {
         upright,
         spline,
         poses,
         vanishing,
+        loll,
+        regained,
         deck_edge,
         gm: table.gmt_m,
     })
@@ -755,6 +895,8 @@ pub fn gz_curve(ship: &Ship, options: &GzOptions) -> Result<GzCurve> {
         vanishing_angle_deg: st.vanishing.map(f64::to_degrees),
         deck_edge_immersion_deg: st.deck_edge.map(f64::to_degrees),
         gm_m: st.gm,
+        angle_of_loll_deg: st.loll.map(f64::to_degrees),
+        notes: st.angle_notes(),
     })
 }
 
@@ -804,6 +946,20 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
                 ));
             }
             let l = st.spline.e_at(phi) / phi;
+            if l <= 0.0 {
+                return Err(Error::field(
+                    "heeling.target_dynamic_angle_deg",
+                    format!("{:.2}", phi.to_degrees()),
+                    format!(
+                        "cannot be reached: GZ is negative from upright (GM {:.3} m{}), so no heeling lever brings the energy balance to this angle; give heeling.lever_m",
+                        st.gm,
+                        st.loll.map_or(String::new(), |l| format!(
+                            ", angle of loll {:.1}°",
+                            l.to_degrees()
+                        ))
+                    ),
+                ));
+            }
             // The first crossing must be the target itself, not an earlier one.
             if let Some(d) = st.spline.dynamic_angle(l) {
                 if d < phi - 1e-6 {
@@ -825,12 +981,16 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
     // (the sign of the roll, starboard down positive). A zero lever has zero angles.
     let side = if lever < 0.0 { -1.0 } else { 1.0 };
     let signed = |a: Option<f64>| a.map(|a| side * a.to_degrees());
+    // An angle beyond 90° is no equilibrium of a ship that floats (the curve runs on to
+    // 180° when GZ never turns negative, and GZ meets a lever again near 180°): none.
+    let within = |a: Option<f64>| a.filter(|a| *a <= std::f64::consts::FRAC_PI_2);
     let (static_angle, dynamic_angle) = if lever == 0.0 {
-        (Some(0.0), Some(0.0))
+        // No moment: the ship rests upright, or at its angle of loll when GM < 0.
+        (Some(st.loll.unwrap_or(0.0)), Some(0.0))
     } else {
         (
-            st.spline.static_angle(lever.abs()),
-            st.spline.dynamic_angle(lever.abs()),
+            within(st.spline.static_angle(lever.abs())),
+            within(st.spline.dynamic_angle(lever.abs())),
         )
     };
     Ok(Heeling {

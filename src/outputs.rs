@@ -45,6 +45,10 @@ pub struct HeelingOut {
     pub moment_cause: String,
     /// The heeling lever against heel, as the statics and the time domain take it.
     pub lever_curve: LeverCurveOut,
+    /// What the reader must know about the angles (the angle of loll, a GZ that dips below
+    /// zero and rises again, and then where the run capsizes); absent when nothing.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 /// The heeling lever against heel: constant for a lever or moment as given, l cos φ for a
@@ -243,7 +247,9 @@ pub struct SimulationOut {
     pub capsized: bool,
     /// Time of capsize (s).
     pub capsize_time_s: Option<f64>,
-    /// Capsize angle used (deg): the still-water vanishing angle, at most 90°.
+    /// Capsize angle used (deg): the still-water angle of vanishing stability of the
+    /// positive range of GZ that holds the lever's static angle (the upright range without
+    /// a static angle), at most 90°.
     pub capsize_angle_deg: f64,
     /// Onset of the moment (s).
     pub t_moment_s: f64,
@@ -313,13 +319,36 @@ pub struct AngleLimits {
 }
 
 impl AngleLimits {
-    /// The roll of a run (deg) against the angles (deg).
+    /// The roll of a run (deg) that did not capsize against the angles (deg).
     pub fn new(
         dynamic_angle_deg: Option<f64>,
         max_roll_deg: f64,
         deck_edge_immersion_deg: Option<f64>,
         downflooding_angle_deg: Option<f64>,
         vanishing_angle_deg: Option<f64>,
+    ) -> AngleLimits {
+        Self::of_run(
+            dynamic_angle_deg,
+            max_roll_deg,
+            deck_edge_immersion_deg,
+            downflooding_angle_deg,
+            vanishing_angle_deg,
+            None,
+        )
+    }
+
+    /// The roll of a run (deg) against the angles (deg); `capsize_angle_deg` when the run
+    /// capsized, at that angle. A capsized ship goes past every angle, whatever its largest
+    /// roll before the run stopped (which is the capsize angle, and may sit a hair below a
+    /// mark equal to it): the sentence then says it capsized and every mark is reached, so
+    /// it never reads "passed the capsize angle … stays below" the same angle.
+    pub fn of_run(
+        dynamic_angle_deg: Option<f64>,
+        max_roll_deg: f64,
+        deck_edge_immersion_deg: Option<f64>,
+        downflooding_angle_deg: Option<f64>,
+        vanishing_angle_deg: Option<f64>,
+        capsize_angle_deg: Option<f64>,
     ) -> AngleLimits {
         let marks = [
             (
@@ -351,7 +380,7 @@ impl AngleLimits {
                 }
             };
             match angle {
-                Some(a) if max_roll_deg >= a => {
+                Some(a) if capsize_angle_deg.is_some() || max_roll_deg >= a => {
                     reached.push(key.to_string());
                     past.push(words(a));
                 }
@@ -359,9 +388,20 @@ impl AngleLimits {
                 None => {}
             }
         }
-        let mut summary = format!("largest roll {max_roll_deg:.1}°");
+        let mut summary = match capsize_angle_deg {
+            Some(c) => format!("the ship capsized: the roll passed the capsize angle {c:.1}°"),
+            None => format!("largest roll {max_roll_deg:.1}°"),
+        };
         if !past.is_empty() {
-            summary.push_str(&format!(" reaches or passes {}", past.join(", ")));
+            summary.push_str(&format!(
+                "{} {}",
+                if capsize_angle_deg.is_some() {
+                    ", so it went past"
+                } else {
+                    " reaches or passes"
+                },
+                past.join(", ")
+            ));
         }
         if !below.is_empty() {
             summary.push_str(&format!(

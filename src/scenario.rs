@@ -614,6 +614,7 @@ impl CriteriaSpec {
             } else {
                 None
             },
+            passenger_ship: self.passenger_ship,
             second_generation: self.second_generation,
         }
     }

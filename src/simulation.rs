@@ -131,9 +131,13 @@ pub struct Case {
     pub y0: [f64; N],
     /// Depth of G at the upright equilibrium (m).
     pub z_g0: f64,
-    /// Roll angle (rad) at which the run counts as a capsize: the still-water vanishing
-    /// angle, or 90° if that is larger or absent.
+    /// Roll angle (rad) at which the run counts as a capsize: `range_end`, or 90° if that
+    /// is larger or absent.
     pub capsize_angle: f64,
+    /// The run's angle of vanishing stability (rad): the end of the positive range of the
+    /// still-water GZ that holds the lever's static angle (`Stability::capsize_range_end`),
+    /// the vanishing angle for a lever whose static angle lies in the upright range.
+    pub range_end: Option<f64>,
     /// What was assumed or left out.
     pub notes: Vec<String>,
     /// The heeling lever's terms (m): constant, coefficient of cos φ, of sin φ (the rise of
@@ -288,7 +292,14 @@ impl Case {
             0.0,
             0.0,
         ];
-        let capsize_angle = stability.vanishing.unwrap_or(PI / 2.0).min(PI / 2.0);
+        let range_end = stability.capsize_range_end(
+            heeling
+                .static_angle_deg
+                .map(|d| d.abs().to_radians())
+                .filter(|_| heeling.lever_m != 0.0),
+        );
+        let capsize_angle = range_end.unwrap_or(PI / 2.0).min(PI / 2.0);
+        notes.extend(stability.angle_notes());
         Ok(Case {
             stability,
             heeling,
@@ -311,6 +322,7 @@ impl Case {
             y0,
             z_g0: up.z_g,
             capsize_angle,
+            range_end,
             notes,
             lever_terms: cause.terms,
             gust_start: cause.gust_start,

@@ -580,3 +580,56 @@ fn a_ship_with_negative_gm_gets_failing_rows_not_a_panic() {
     let l1 = r.second_generation.as_ref().unwrap();
     assert!(l1.parametric_ratio_wave.is_none() && !l1.parametric_not_vulnerable);
 }
+
+/// The turning heel of 3.1 by hand: M_R = 0.200 (V0²/L_WL) Δ (KG − d/2) kN·m, its lever
+/// M_R/(Δ g) constant over heel, the heel where the wall-sided GZ meets it. KG 4.2 m at
+/// 8 m/s: Δ = 60·10·7·1.025 = 4305 t, M_R = 0.2·64/60·4305·0.7 = 642.88 kN·m, lever
+/// 642.88/(4305·9.81) = 0.0152226 m, heel 1.78° (passes); KG 4.45 m at 12 m/s:
+/// M_R = 0.2·144/60·4305·0.95 = 1963.08 kN·m, lever 0.0464832 m, heel above 10° (fails).
+#[test]
+fn turning_heel_is_the_code_moment_on_the_wall_sided_curve() {
+    for (kg, v0, moment_hand, lever_hand, passes) in [
+        (4.2, 8.0, 642.88, 0.0152226, true),
+        (4.45, 12.0, 1963.08, 0.0464832, false),
+    ] {
+        let r = evaluate(
+            &ship(kg),
+            &OfficerInputs {
+                passenger_ship: true,
+                service_speed_m_s: Some(v0),
+                second_generation: false,
+                ..OfficerInputs::default()
+            },
+        )
+        .unwrap();
+        let t = r.turning.as_ref().expect("a passenger ship with a speed");
+        close("L_WL", t.lwl_m, L, 1e-6);
+        close("M_R", t.moment_kn_m, moment_hand, 0.01);
+        close("lever", t.lever_m, lever_hand, 1e-6);
+        let phi = bisect(|p| gz_ws(kg, p) - lever_hand, 1e-6, 1.0);
+        let row = r.rows.iter().find(|r| r.quantity.contains("turn")).unwrap();
+        assert_eq!(row.clause, "3.1");
+        close("turning heel", row.value.unwrap(), phi.to_degrees(), 2e-3);
+        assert_eq!(row.pass, passes, "{row:?}");
+        assert!(
+            row.note.as_deref().unwrap().contains("secondary sources"),
+            "{row:?}"
+        );
+    }
+    // Without the service speed it is not evaluated, and a note says what to give.
+    let r = evaluate(
+        &ship(4.2),
+        &OfficerInputs {
+            passenger_ship: true,
+            second_generation: false,
+            ..OfficerInputs::default()
+        },
+    )
+    .unwrap();
+    assert!(r.turning.is_none());
+    assert!(
+        r.notes.iter().any(|n| n.contains("service_speed_m_s")),
+        "{:?}",
+        r.notes
+    );
+}

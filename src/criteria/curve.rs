@@ -31,6 +31,9 @@ pub struct RightingCurve {
     pub vanishing: Option<f64>,
     /// Heel at which the deck edge first immerses (rad), if within 90°.
     pub deck_edge: Option<f64>,
+    /// What the reader must know about the angles (`Stability::angle_notes`: the angle of
+    /// loll, a GZ that dips below zero and rises again).
+    pub notes: Vec<String>,
 }
 
 impl RightingCurve {
@@ -57,6 +60,7 @@ impl RightingCurve {
             gm_m: st.gm,
             vanishing: st.vanishing,
             deck_edge: st.deck_edge,
+            notes: st.angle_notes(),
         })
     }
 
@@ -75,6 +79,7 @@ impl RightingCurve {
             gm_m,
             vanishing,
             deck_edge,
+            notes: Vec::new(),
         }
     }
 

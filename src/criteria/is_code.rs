@@ -1,8 +1,8 @@
 //! The International Code on Intact Stability, 2008 (resolution MSC.267(85)), Part A, read
 //! on heelwave's own GZ curve: the general criteria on the righting-lever curve (2.2), the
 //! severe wind and rolling criterion (2.3, the "weather criterion": steady wind, roll to
-//! windward, gust, energy balance b ≥ a) and the passenger-ship heel limit for crowding
-//! (3.1). Every constant here is the Code's, with its clause; `docs/criteria.md` says where
+//! windward, gust, energy balance b ≥ a) and the passenger-ship heel limits for crowding
+//! and for turning at the service speed (3.1). Every constant here is the Code's, with its clause; `docs/criteria.md` says where
 //! each was checked. GZ is taken with the free-surface correction already in KG.
 //! Depends on: `criteria::curve` (the GZ curve), `criteria` (rows), `hydrostatics` (table).
 
@@ -526,4 +526,102 @@ pub fn passenger_crowding(
         crowding.persons, crowding.mass_per_person_kg, crowding.transverse_shift_m, lever
     ));
     (heel.map(f64::to_degrees), row)
+}
+
+/// 3.1: largest heel of a passenger ship in a turn at its service speed (deg).
+pub const TURNING_HEEL_DEG: f64 = 10.0;
+/// 3.1: coefficient of the turning moment M_R = 0.200 (V0²/L_WL) Δ (KG − d/2) (kN·m, Δ in
+/// t): the centrifugal force Δ V0²/R of a turn of radius R = 5 L_WL, acting at the height
+/// KG − d/2 of G above the centre of the lateral resistance (taken at half the draught).
+pub const TURNING_COEFFICIENT: f64 = 0.200;
+/// Caveat on the turning verdict: the Code's own text of the formula could not be reached.
+pub const TURNING_CAVEAT: &str = "formula from secondary sources per docs/criteria.md (not yet checked line by line against the Code's text)";
+
+/// What the turning criterion needs beyond the GZ curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TurningInputs {
+    /// Service speed V0 (m/s).
+    pub service_speed_m_s: f64,
+    /// Waterline length L_WL (m).
+    pub lwl_m: f64,
+    /// Displacement Δ (t).
+    pub displacement_t: f64,
+    /// KG with the free-surface correction (m).
+    pub kg_m: f64,
+    /// Mean draught d (m).
+    pub draught_m: f64,
+    /// Gravity g (m/s²), to turn the moment into a lever.
+    pub gravity_m_s2: f64,
+}
+
+/// The turning criterion's quantities.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Turning {
+    /// Service speed V0 (m/s).
+    pub service_speed_m_s: f64,
+    /// Waterline length L_WL (m).
+    pub lwl_m: f64,
+    /// Mean draught d (m).
+    pub draught_m: f64,
+    /// Height of G above the centre of lateral resistance, KG − d/2 (m).
+    pub lever_arm_m: f64,
+    /// Heeling moment M_R = 0.200 (V0²/L_WL) Δ (KG − d/2) (kN·m).
+    pub moment_kn_m: f64,
+    /// Heeling lever M_R/(Δ g) (m), taken constant over heel.
+    pub lever_m: f64,
+    /// Heel where GZ meets the lever (deg); None when the lever exceeds every GZ.
+    pub heel_deg: Option<f64>,
+}
+
+/// Turning moment of 3.1 (kN·m): M_R = 0.200 (V0²/L_WL) Δ (KG − d/2), V0 in m/s, L_WL, KG
+/// and d in m, Δ in t.
+pub fn turning_moment_kn_m(v0: f64, lwl_m: f64, displacement_t: f64, kg_m: f64, d_m: f64) -> f64 {
+    TURNING_COEFFICIENT * v0 * v0 / lwl_m * displacement_t * (kg_m - 0.5 * d_m)
+}
+
+/// The heel in a turn at the service speed and its row (3.1) on `curve` (free-surface
+/// corrected). The moment is taken constant over heel, as the Code gives it (a lever of
+/// M_R/(Δ g)); with G below half the draught the moment is not a heeling one and the heel is 0.
+pub fn turning(curve: &RightingCurve, inputs: &TurningInputs) -> (Turning, CriterionRow) {
+    let arm = inputs.kg_m - 0.5 * inputs.draught_m;
+    let moment = turning_moment_kn_m(
+        inputs.service_speed_m_s,
+        inputs.lwl_m,
+        inputs.displacement_t,
+        inputs.kg_m,
+        inputs.draught_m,
+    );
+    let lever = moment / (inputs.displacement_t * inputs.gravity_m_s2);
+    let heel = if lever <= 0.0 {
+        Some(0.0)
+    } else {
+        curve.first_crossing(0.0, curve.max_heel(), |p| curve.gz(p) - lever)
+    };
+    let t = Turning {
+        service_speed_m_s: inputs.service_speed_m_s,
+        lwl_m: inputs.lwl_m,
+        draught_m: inputs.draught_m,
+        lever_arm_m: arm,
+        moment_kn_m: moment,
+        lever_m: lever,
+        heel_deg: heel.map(f64::to_degrees),
+    };
+    let mut row = CriterionRow::at_most(
+        IS_CODE,
+        "3.1",
+        "heel in a turn at the service speed",
+        t.heel_deg.unwrap_or(f64::INFINITY),
+        TURNING_HEEL_DEG,
+        "deg",
+    );
+    let what = format!(
+        "M_R = 0.200 V0²/L_WL Δ (KG − d/2) = {moment:.1} kN·m at V0 {:.2} m/s, L_WL {:.2} m, KG − d/2 {arm:.3} m: lever {lever:.4} m, constant over heel",
+        inputs.service_speed_m_s, inputs.lwl_m
+    );
+    row.note = Some(match heel {
+        None => format!("{what}; it exceeds every GZ: the ship does not stand the turn; {TURNING_CAVEAT}"),
+        Some(_) if lever <= 0.0 => format!("{what}; G is not above half the draught, so the turn does not heel the ship outward; {TURNING_CAVEAT}"),
+        Some(_) => format!("{what}; {TURNING_CAVEAT}"),
+    });
+    (t, row)
 }

@@ -1,6 +1,6 @@
 //! Verdicts of the stability rules on a loaded ship, one row each (rule, clause, quantity,
 //! value, required value, unit, margin, pass): the IS Code 2008 Part A general criteria
-//! (2.2), weather criterion (2.3) and passenger crowding heel (3.1) in `is_code`; the Level 1
+//! (2.2), weather criterion (2.3) and passenger crowding and turning heels (3.1) in `is_code`; the Level 1
 //! checks of the second generation criteria for pure loss of stability and parametric
 //! rolling in `sgisc`. [`evaluate`] takes the ship as loaded and what an officer knows of it
 //! ([`OfficerInputs`]: free-surface moment, downflooding angle, windage, bilge keels, speed),
@@ -144,6 +144,8 @@ pub struct OfficerInputs {
     pub full_load_draught_m: Option<f64>,
     /// Passengers crowding to one side (passenger ships, 3.1).
     pub passenger_crowding: Option<is_code::Crowding>,
+    /// A passenger ship: the turning heel of 3.1 is evaluated (with the service speed).
+    pub passenger_ship: bool,
     /// Run the Level 1 checks of the second generation criteria (GM on two waves).
     pub second_generation: bool,
 }
@@ -161,6 +163,7 @@ impl Default for OfficerInputs {
             service_speed_m_s: None,
             full_load_draught_m: None,
             passenger_crowding: None,
+            passenger_ship: false,
             second_generation: true,
         }
     }
@@ -290,6 +293,9 @@ pub struct CriteriaReport {
     pub weather: Option<is_code::WeatherCriterion>,
     /// 3.1 crowding heel (deg).
     pub crowding_heel_deg: Option<f64>,
+    /// 3.1 turning heel of a passenger ship at its service speed, with its quantities.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turning: Option<is_code::Turning>,
     /// Level 1 checks.
     pub second_generation: Option<sgisc::Level1>,
     /// GZ curve (free-surface corrected), 1° steps.
@@ -373,6 +379,7 @@ pub fn evaluate(ship: &Ship, inputs: &OfficerInputs) -> Result<CriteriaReport> {
     let fluid = with_free_surface(ship, inputs.free_surface_moment_t_m)?;
     let curve = RightingCurve::of(&fluid)?;
     let table = table_at(&fluid, &curve.upright);
+    notes.extend(curve.notes.iter().cloned());
     let downflooding = inputs.downflooding_angle_deg.map(f64::to_radians);
     if downflooding.is_none() {
         notes.push(
@@ -404,6 +411,29 @@ pub fn evaluate(ship: &Ship, inputs: &OfficerInputs) -> Result<CriteriaReport> {
         }
         None => None,
     };
+    let turning = match (inputs.passenger_ship, inputs.service_speed_m_s) {
+        (true, Some(v)) => {
+            let t = is_code::TurningInputs {
+                service_speed_m_s: v,
+                lwl_m: table.lwl_m,
+                displacement_t: fluid.mass / 1000.0,
+                kg_m: fluid.kg,
+                draught_m: 0.5 * (table.draft_aft_m + table.draft_fwd_m),
+                gravity_m_s2: fluid.g,
+            };
+            let (t, r) = is_code::turning(&curve, &t);
+            rows.push(r);
+            Some(t)
+        }
+        (true, None) => {
+            notes.push(
+                "turning heel (3.1) not evaluated: give the service speed (criteria.service_speed_m_s)"
+                    .into(),
+            );
+            None
+        }
+        (false, _) => None,
+    };
     let second_generation = if inputs.second_generation {
         let l1 = sgisc::Level1Inputs {
             service_speed_m_s: inputs.service_speed_m_s,
@@ -431,6 +461,7 @@ pub fn evaluate(ship: &Ship, inputs: &OfficerInputs) -> Result<CriteriaReport> {
         general,
         weather,
         crowding_heel_deg,
+        turning,
         second_generation,
         curve: CriteriaCurve {
             // The 1° grid, without the round-off of the radian round trip.

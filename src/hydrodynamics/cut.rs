@@ -271,6 +271,14 @@ fn chain(
     segs: Vec<([f64; 2], [f64; 2])>,
     tol: f64,
 ) -> std::result::Result<Vec<Vec<[f64; 2]>>, String> {
+    // A segment shorter than the joining tolerance cannot be placed in the chain: the
+    // segment after it starts within the tolerance of the end of the one before, so the
+    // chain steps over it and it was left alone, then taken for a closed loop. Such slivers
+    // come from cutting a few micrometres off a station of the mesh (the nudge of the cut
+    // plane in `cut_section`), along the flat bottom and sides of a full form's parallel
+    // middle body; dropping them leaves gaps within the tolerance, which the chain bridges.
+    let segs: Vec<([f64; 2], [f64; 2])> =
+        segs.into_iter().filter(|s| dist(s.0, s.1) > tol).collect();
     let n = segs.len();
     let mut used = vec![false; n];
     let near = |p: [f64; 2], q: [f64; 2]| dist(p, q) <= tol;

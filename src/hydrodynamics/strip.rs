@@ -127,6 +127,19 @@ impl std::fmt::Debug for StripModel {
     }
 }
 
+/// A section strip theory cannot solve, with what the user can choose instead.
+fn what_to_choose(e: Error) -> Error {
+    match e {
+        Error::HullGeometry { name, reason } => Error::HullGeometry {
+            name,
+            reason: format!(
+                "{reason}; strip theory cannot use this section: choose hydrodynamics \"none\" (no radiation or diffraction), a panel code's results (a WAMIT path), or for an STL or GDF mesh mesh_stations to re-section it"
+            ),
+        },
+        other => other,
+    }
+}
+
 impl StripModel {
     /// Build with the default options.
     pub fn new(ship: &Ship) -> Result<StripModel> {
@@ -159,11 +172,15 @@ impl StripModel {
         }
         let dx = (x1 - x0) / options.stations as f64;
         let make = |x: f64, width: f64| -> Result<Station> {
-            let cut: CutSection = cut_section(&ship.hull.mesh, x, z_wl(x), &name)?;
+            let cut: CutSection =
+                cut_section(&ship.hull.mesh, x, z_wl(x), &name).map_err(what_to_choose)?;
             let section = if cut.is_empty() || cut.area() <= 1e-6 * table.midship_area_m2 {
                 None
             } else {
-                Some(cut.to_section2d(&name, options.segments)?)
+                Some(
+                    cut.to_section2d(&name, options.segments)
+                        .map_err(what_to_choose)?,
+                )
             };
             Ok(Station {
                 x_hull: x,
