@@ -732,7 +732,7 @@ impl Stability {
         let mut notes = Vec::new();
         if let Some(l) = self.loll {
             notes.push(format!(
-                "GM = {:.3} m is negative: the ship lolls to {:.1}° either side (the angle of loll, where GZ turns positive); the angle of vanishing stability {} is the end of the positive range from the angle of loll",
+                "GZ is negative from upright (GM = {:.3} m): the ship lolls to {:.1}° either side (the angle of loll, where GZ turns positive); the angle of vanishing stability {} is the end of the positive range from the angle of loll",
                 self.gm,
                 l.to_degrees(),
                 self.vanishing
@@ -741,9 +741,9 @@ impl Stability {
                         v.to_degrees()
                     ))
             ));
-        } else if self.gm <= 0.0 && self.vanishing.is_none() {
+        } else if self.spline.gz.len() > 1 && self.spline.gz[1] < 0.0 {
             notes.push(format!(
-                "GM = {:.3} m and GZ is not positive at any heel of the curve: the ship does not float upright",
+                "GM = {:.3} m and GZ is negative at every heel to 90°: the ship does not float upright (no angle of loll, no static angle)",
                 self.gm
             ));
         }
@@ -797,10 +797,13 @@ pub fn stability(ship: &Ship) -> Result<Stability> {
         let lo = step * (v - 1) as f64;
         spline.first_root(lo, |p| spline.gz_at(p))
     });
-    // GM < 0: the angle of loll, where GZ (negative from upright) first turns positive.
+    // GZ negative from upright (GM < 0, or a waterline at a knuckle): the angle of loll,
+    // where GZ first turns positive, if within 90° (beyond, the ship floats on its side or
+    // upside down: it does not float upright, and has no angle of loll).
     let loll = (spline.gz.len() > 1 && spline.gz[1] < 0.0)
         .then(|| spline.first_root(spline.heel[1] * 1e-3, |p| spline.gz_at(p)))
-        .flatten();
+        .flatten()
+        .filter(|l| *l <= std::f64::consts::FRAC_PI_2);
     // A second positive range beyond the vanishing angle, within the computed curve.
     let regained = vanishing.and_then(|v| {
         let a = spline.first_root(v + 1e-6, |p| spline.gz_at(p))?;

@@ -428,3 +428,93 @@ fn lean_wave_integral_equals_the_plain_one() {
         }
     }
 }
+
+/// Area (m²) of the part of the closed polygon `poly` ((y, z) points) where `f` ≥ 0, `f`
+/// linear: Sutherland–Hodgman against one half-plane, then the shoelace formula.
+fn clipped_area(poly: &[[f64; 2]], f: impl Fn([f64; 2]) -> f64) -> f64 {
+    let mut out: Vec<[f64; 2]> = Vec::new();
+    for k in 0..poly.len() {
+        let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
+        let (fp, fq) = (f(p), f(q));
+        if fp >= 0.0 {
+            out.push(p);
+        }
+        if (fp >= 0.0) != (fq >= 0.0) {
+            let t = fp / (fp - fq);
+            out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+        }
+    }
+    let mut a2 = 0.0;
+    for k in 0..out.len() {
+        let (p, q) = (out[k], out[(k + 1) % out.len()]);
+        a2 += p[0] * q[1] - q[0] * p[1];
+    }
+    0.5 * a2.abs()
+}
+
+/// Issue 26: the midship area, CM and CP from a cut of the hull by the midship plane below
+/// the trimmed and heeled waterline. Checked against an independent direct cut: the
+/// sections file's own midship section (x = 71 m, both sides closed across the deck)
+/// clipped by the waterline in that plane, depth = T + cos θ sin φ y − cos θ cos φ z at
+/// heel φ, trim θ and midship draught T (the rotation R_y(θ) R_x(φ) of the body axes). The
+/// old area (the divergence theorem on the wetted hull aft of the plane) left out the
+/// waterplane's share under trim: about +19 % of CM at 1° on DTMB 5415.
+#[test]
+fn midship_section_at_trim_and_heel_against_a_direct_cut() {
+    let file = builtin_file("dtmb5415").unwrap();
+    let mid = file
+        .sections
+        .iter()
+        .find(|s| (s.x_m - 71.0).abs() < 1e-9)
+        .expect("a station at midships");
+    // Closed polygon: starboard keel to deck edge, port deck edge back to the keel.
+    let mut poly: Vec<[f64; 2]> = mid.points.clone();
+    poly.extend(mid.points.iter().rev().map(|p| [-p[0], p[1]]));
+    let ship = dtmb(MeshDensity::Coarse);
+    for (lcg, heel_deg, trim_sign) in [
+        (65.06, 0.0f64, 1.0),
+        (70.137, 0.0, 0.0),
+        (75.2, 0.0, -1.0),
+        (65.06, 5.0, 1.0),
+        (75.2, 10.0, -1.0),
+    ] {
+        let s = Ship::new(
+            ship.hull.clone(),
+            8635e3,
+            7.555,
+            lcg,
+            6.932,
+            36.802,
+            1025.0,
+            9.81,
+        );
+        let (pose, _) = hydrostatics(&s).unwrap();
+        let pose = Pose {
+            heel: heel_deg.to_radians(),
+            ..pose
+        };
+        let t = heelwave::hydrostatics::table_at(&s, &pose);
+        assert!(
+            (t.trim_deg - trim_sign).abs() < 0.15,
+            "LCG {lcg}: trim {}°",
+            t.trim_deg
+        );
+        let ct = pose.trim.cos();
+        let (sp, cp) = pose.heel.sin_cos();
+        let a = clipped_area(&poly, |q| t.draft_m + ct * sp * q[0] - ct * cp * q[1]);
+        assert!(
+            rel(t.midship_area_m2, a) < 5e-3,
+            "LCG {lcg}, heel {heel_deg}°, trim {:.3}°: A_M {} against the direct cut {a}",
+            t.trim_deg,
+            t.midship_area_m2
+        );
+        let cm = a / (t.bwl_m * t.draft_m);
+        assert!(rel(t.cm, cm) < 5e-3, "CM {} against {cm}", t.cm);
+        let cp_direct = t.volume_m3 / (a * ship.hull.lpp_m);
+        assert!(
+            rel(t.cp, cp_direct) < 5e-3,
+            "CP {} against {cp_direct}",
+            t.cp
+        );
+    }
+}
