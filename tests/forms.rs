@@ -119,15 +119,13 @@ fn stl_and_gdf_meshes_as_they_are_and_re_sectioned() {
         ("ship.gdf", Some(21)),
     ] {
         for displacement in [8635.0, 7000.0] {
-            {
-                let mut v = base(json!({"hull": name}));
-                v["loading"] = json!({"displacement_t": displacement, "kg_m": 7.555});
-                if let Some(n) = stations {
-                    v["mesh_stations"] = json!(n);
-                }
-                let what = format!("{name} stations {stations:?} {displacement} t");
-                check(&what, &v, Some(&read));
+            let mut v = base(json!({"hull": name}));
+            v["loading"] = json!({"displacement_t": displacement, "kg_m": 7.555});
+            if let Some(n) = stations {
+                v["mesh_stations"] = json!(n);
             }
+            let what = format!("{name} stations {stations:?} {displacement} t");
+            check(&what, &v, Some(&read));
         }
     }
 }
