@@ -30,8 +30,8 @@ pub fn exp_near_zero(x: f64) -> f64 {
     lo + hi * x8
 }
 
-/// The Taylor coefficients 1/n! of e^x, n = 0 … 15.
-const EXP_TAYLOR: [f64; 16] = [
+/// The Taylor coefficients 1/n! of e^x, n = 0 … 15 (also read by `pressure::lanes`).
+pub(crate) const EXP_TAYLOR: [f64; 16] = [
     1.0,
     1.0,
     0.5,
@@ -111,6 +111,15 @@ pub fn sin_cos_near_zero(x: f64) -> (f64, f64) {
     sin_cos_polynomial(x)
 }
 
+/// fdlibm's pio2_1 (the first 33 bits of π/2) and pio2_1t (π/2 − pio2_1), by their bits: the
+/// two-part π/2 of [`sin_cos_reduced`] (also read by `pressure::lanes`).
+pub(crate) const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+pub(crate) const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
+/// Nearest integer by the 1.5·2^52 shift, (x + SHIFT) − SHIFT (exact for |x| < 2^51; ties to
+/// even, which the reduction does not care about): `f64::round` is a libm call on baseline
+/// x86-64 and in WebAssembly's code generation, a measurable share of the integral.
+pub(crate) const SHIFT: f64 = 6_755_399_441_055_744.0;
+
 /// (sin x, cos x) for any |x| < 1e5 rad: Cody–Waite reduction by π/2 (fdlibm's two-part
 /// constant, 33 + 53 bits, exact products for |n| < 2^20) onto |r| ≤ π/4 and the polynomials
 /// of [`sin_cos_near_zero`]; std's `sin_cos` beyond. Within 2 ulp of std (a test holds it);
@@ -121,13 +130,6 @@ pub fn sin_cos_reduced(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= 1e5 {
         return x.sin_cos();
     }
-    // fdlibm's pio2_1 (the first 33 bits of π/2) and pio2_1t (π/2 − pio2_1), by their bits.
-    const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
-    const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
-    // Nearest integer by the 1.5·2^52 shift (exact for |x·2/π| < 2^51; ties to even, which
-    // the reduction does not care about): `f64::round` is a libm call on baseline x86-64
-    // and in WebAssembly's code generation, a measurable share of the integral.
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
     let n = (x * std::f64::consts::FRAC_2_PI + SHIFT) - SHIFT;
     let r = (x - n * PIO2_1) - n * PIO2_1T;
     let (s, c) = sin_cos_polynomial(r);
@@ -139,34 +141,38 @@ pub fn sin_cos_reduced(x: f64) -> (f64, f64) {
     }
 }
 
+/// sin x = x Σ S_n (x²)^n, S_n = (−1)^n/(2n+1)!, n ≤ 7 (also read by `pressure::lanes`).
+pub(crate) const SIN_TAYLOR: [f64; 8] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5_040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+];
+/// cos x = Σ K_n (x²)^n, K_n = (−1)^n/(2n)!, n ≤ 8 (also read by `pressure::lanes`).
+pub(crate) const COS_TAYLOR: [f64; 9] = [
+    1.0,
+    -0.5,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+];
+
 /// Taylor polynomials of sin and cos for |x| ≤ π/4 (Estrin's scheme in x²).
 #[inline(always)]
 fn sin_cos_polynomial(x: f64) -> (f64, f64) {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
-    // sin x = x Σ (−x²)^n/(2n+1)!, n ≤ 7; cos x = Σ (−x²)^n/(2n)!, n ≤ 8.
-    const S: [f64; 8] = [
-        1.0,
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5_040.0,
-        1.0 / 362_880.0,
-        -1.0 / 39_916_800.0,
-        1.0 / 6_227_020_800.0,
-        -1.0 / 1_307_674_368_000.0,
-    ];
-    const K: [f64; 9] = [
-        1.0,
-        -0.5,
-        1.0 / 24.0,
-        -1.0 / 720.0,
-        1.0 / 40_320.0,
-        -1.0 / 3_628_800.0,
-        1.0 / 479_001_600.0,
-        -1.0 / 87_178_291_200.0,
-        1.0 / 20_922_789_888_000.0,
-    ];
+    const S: [f64; 8] = SIN_TAYLOR;
+    const K: [f64; 9] = COS_TAYLOR;
     let ps = |c: &[f64], i: usize| c[i] + c[i + 1] * x2;
     let sn = (ps(&S, 0) + ps(&S, 2) * x4) + (ps(&S, 4) + ps(&S, 6) * x4) * x8;
     let cs = (ps(&K, 0) + ps(&K, 2) * x4) + (ps(&K, 4) + ps(&K, 6) * x4) * x8 + K[8] * x8 * x8;

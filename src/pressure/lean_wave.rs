@@ -10,9 +10,11 @@ use super::{Loads, Pose, Workspace};
 use crate::fast_math::{
     exp_near_zero, sin_cos_near_zero, sin_cos_reduced, Exp11, Exp15, Exp9, SmallExp,
 };
+use super::lanes::{exp_near_zero4, sin_cos_reduced4, LaneExp, LANES};
 use crate::hull::BodyMesh;
 use crate::waves::RegularWave;
 use nalgebra::Vector3;
+use wide::f64x4;
 
 /// A point of a wetted piece with the quantities [`wave_loads`] interpolates exactly:
 /// Earth position, cos and sin of half the wave phase, and e^{−kZ/2}.
@@ -145,7 +147,7 @@ impl Frame {
 /// [`wave_loads`] with the midpoint exponential `E`: the vertices, then the fully wet edges,
 /// then the triangles the surface cuts.
 #[inline(always)]
-fn wave_loads_with<E: SmallExp>(
+fn wave_loads_with<E: LaneExp>(
     mesh: &BodyMesh,
     pose: &Pose,
     wave: &RegularWave,
@@ -174,20 +176,53 @@ fn place_vertices(mesh: &BodyMesh, f: &Frame, ws: &mut Workspace) {
     ws.wave_points.resize(n, WavePoint::default());
     ws.depth.resize(n, 0.0);
     ws.exact.resize(n, false);
-    for (((v, p), d), x) in mesh
-        .vertices
-        .iter()
-        .zip(ws.wave_points.iter_mut())
-        .zip(ws.depth.iter_mut())
-        .zip(ws.exact.iter_mut())
-    {
-        let e = f.g + f.r * v;
+    let (points, depth, exact) = (&mut ws.wave_points, &mut ws.depth, &mut ws.exact);
+    // Four vertices at a time (`lanes`): their Earth positions one by one (as the scalar
+    // path), the half-angle sin/cos and e^{−kZ/2} on four lanes, bit-identical to
+    // `wave_point`; a chunk wholly above the highest crest skips the lanes.
+    let whole = n - n % LANES;
+    for i in (0..whole).step_by(LANES) {
+        let e: [Vector3<f64>; LANES] = std::array::from_fn(|j| f.g + f.r * mesh.vertices[i + j]);
+        let dry: [bool; LANES] = std::array::from_fn(|j| e[j].z < -f.amp);
+        if dry.iter().all(|&d| d) {
+            for j in 0..LANES {
+                depth[i + j] = e[j].z + f.amp;
+                exact[i + j] = false;
+            }
+            continue;
+        }
+        let lane = |c: fn(&Vector3<f64>) -> f64| f64x4::new(std::array::from_fn(|j| c(&e[j])));
+        let (ex, ey, ez) = (lane(|v| v.x), lane(|v| v.y), lane(|v| v.z));
+        let half = f64x4::splat(0.5)
+            * (f64x4::splat(f.kx) * ex + f64x4::splat(f.ky) * ey - f64x4::splat(f.wt));
+        let (sh, ch) = sin_cos_reduced4(half);
+        let hx = exp_near_zero4(f64x4::splat(-0.5 * f.k) * ez);
+        let d = ez + f64x4::splat(f.amp) * (ch * ch - sh * sh);
+        let (sh, ch, hx, d) = (sh.to_array(), ch.to_array(), hx.to_array(), d.to_array());
+        for j in 0..LANES {
+            if dry[j] {
+                depth[i + j] = e[j].z + f.amp; // an upper bound, negative: dry
+                exact[i + j] = false;
+            } else {
+                points[i + j] = WavePoint {
+                    e: e[j],
+                    ch: ch[j],
+                    sh: sh[j],
+                    hx: hx[j],
+                };
+                depth[i + j] = d[j];
+                exact[i + j] = true;
+            }
+        }
+    }
+    for i in whole..n {
+        let e = f.g + f.r * mesh.vertices[i];
         if e.z < -f.amp {
-            *d = e.z + f.amp; // an upper bound, negative: dry
-            *x = false;
+            depth[i] = e.z + f.amp; // an upper bound, negative: dry
+            exact[i] = false;
         } else {
-            (*p, *d) = wave_point(e, f.kx, f.ky, f.wt, f.k, f.amp);
-            *x = true;
+            (points[i], depth[i]) = wave_point(e, f.kx, f.ky, f.wt, f.k, f.amp);
+            exact[i] = true;
         }
     }
 }
@@ -196,7 +231,7 @@ fn place_vertices(mesh: &BodyMesh, f: &Frame, ws: &mut Workspace) {
 /// head times its triangles' summed weights, (force, moment) without the rule's ρg/3. Partly
 /// wet triangles are taken back out by [`cut_triangles`] and integrated piece by piece.
 #[inline(always)]
-fn wet_edges<E: SmallExp>(
+fn wet_edges<E: LaneExp>(
     mesh: &BodyMesh,
     f: &Frame,
     ws: &Workspace,
@@ -204,7 +239,49 @@ fn wet_edges<E: SmallExp>(
     let (points, depth) = (&ws.wave_points, &ws.depth);
     let mut force_body = Vector3::zeros();
     let mut moment_body = Vector3::zeros();
-    for (w, &[a, b]) in mesh.edge_weights.iter().zip(&mesh.edges) {
+    // Four edges at a time: their midpoint heads on four lanes (`WavePoint::mid_head` lane by
+    // lane, bit-identical), then summed in the edges' order as the scalar loop does, so the
+    // sum is the same to the last bit. A chunk with no wet edge costs its comparisons only.
+    let n = mesh.edges.len();
+    let whole = n - n % LANES;
+    let (amp, neg_k) = (f64x4::splat(f.amp), f64x4::splat(-f.k));
+    for i in (0..whole).step_by(LANES) {
+        let ends: [[usize; 2]; LANES] = std::array::from_fn(|j| {
+            let [a, b] = mesh.edges[i + j];
+            [a as usize, b as usize]
+        });
+        let wet: [bool; LANES] =
+            std::array::from_fn(|j| depth[ends[j][0]] > 0.0 && depth[ends[j][1]] > 0.0);
+        if !wet.iter().any(|&w| w) {
+            continue;
+        }
+        let lane = |end: usize, c: fn(&WavePoint) -> f64| {
+            f64x4::new(std::array::from_fn(|j| c(&points[ends[j][end]])))
+        };
+        let (cha, sha, hxa, za) = (
+            lane(0, |p| p.ch),
+            lane(0, |p| p.sh),
+            lane(0, |p| p.hx),
+            lane(0, |p| p.e.z),
+        );
+        let (chb, shb, hxb, zb) = (
+            lane(1, |p| p.ch),
+            lane(1, |p| p.sh),
+            lane(1, |p| p.hx),
+            lane(1, |p| p.e.z),
+        );
+        let zeta = amp * (cha * chb - sha * shb);
+        let p = zeta * hxa * hxb * E::exp4(neg_k * zeta) + f64x4::splat(0.5) * (za + zb);
+        let p = p.to_array();
+        for j in 0..LANES {
+            if wet[j] {
+                let w = &mesh.edge_weights[i + j];
+                force_body -= w.area_vector * p[j];
+                moment_body -= w.moment_vector * p[j];
+            }
+        }
+    }
+    for (w, &[a, b]) in mesh.edge_weights[whole..].iter().zip(&mesh.edges[whole..]) {
         let (a, b) = (a as usize, b as usize);
         if depth[a] > 0.0 && depth[b] > 0.0 {
             let p = WavePoint::mid_head::<E>(&points[a], &points[b], f.amp, f.k);

@@ -20,6 +20,7 @@
 //! Depends on: `hull` (body mesh, clipping), `waves`, `fast_math` (through `lean_wave`),
 //! nalgebra.
 
+mod lanes;
 pub mod lean_wave;
 
 pub use crate::fast_math::{exp_near_zero, sin_cos_near_zero, sin_cos_reduced};
