@@ -886,9 +886,37 @@ pub fn settle(case: &Case) -> Result<Settled> {
 /// [`settle`] to `t_end` (s): the start-up and, without a moment, as much of the record as
 /// the onsets branching from it need (`analysis::dynamic_probability`).
 pub fn settle_until(case: &Case, t_end: f64) -> Result<Settled> {
+    settle_with(case, t_end, None)
+}
+
+/// The start-up of a single run ([`run`]): [`settle`], but it stops at the accepted step in
+/// which the case's own onset falls instead of running on through the whole onset window
+/// (up to 1.25 encounter periods past `t_settle` that one onset never reads). The steps up
+/// to the onset are the same ones, so the onset time, the state there and everything after
+/// are the same to the last bit; only the start-up's evaluation count falls.
+pub fn settle_to_onset(case: &Case) -> Result<Settled> {
+    let t_end = match case.encounter_period() {
+        Some(te) => case.t_settle + 1.25 * te,
+        None => case.t_settle,
+    };
+    let onset = match case.onset {
+        Onset::Crest(c) => (case.crest_x(c), 0.0),
+        Onset::PhaseAtG(p) => (case.ship.lcg, p),
+    };
+    settle_with(case, t_end, Some(onset))
+}
+
+/// The start-up to `t_end` (s), stopping early at the step in which the onset at hull x (m)
+/// and wave phase (rad) of `onset` falls (the test of [`onset_time_at_phase`], step by step).
+fn settle_with(case: &Case, t_end: f64, onset: Option<(f64, f64)>) -> Result<Settled> {
     let mut dense = DenseOutput::new();
     let mut memory_rows = Vec::new();
     let mut blown = None;
+    let onset_wave = onset.and_then(|o| Some((case.phase_wave()?.0, o)));
+    // (falling, target) of the phase once the run has passed t_settle; `reached`: the onset's
+    // step has been stored.
+    let mut aim: Option<(bool, f64)> = None;
+    let mut reached = false;
     let (stats, _) = case.integrate(
         HeelingSchedule::none(),
         0.0,
@@ -900,7 +928,21 @@ pub fn settle_until(case: &Case, t_end: f64) -> Result<Settled> {
             dense.push(s);
             memory_rows.extend_from_slice(rows);
             blown = case.diverged(s.t1, s.y1);
-            if blown.is_some() {
+            if let Some((wave, (x, phase))) = &onset_wave {
+                if aim.is_none() && s.t1 >= case.t_settle {
+                    let y_s = s.interpolate(case.t_settle);
+                    aim = Some(onset_aim(case, wave, *x, *phase, &y_s));
+                }
+                if let Some((falling, target)) = aim {
+                    if target.is_nan() {
+                        reached = true; // the onset is at t_settle itself
+                    } else if s.t1 > case.t_settle {
+                        let g1 = case.phase_at(wave, *x, s.t1, &s.y1) - phase - target;
+                        reached = if falling { g1 <= 0.0 } else { g1 >= 0.0 };
+                    }
+                }
+            }
+            if blown.is_some() || reached {
                 Control::Stop
             } else {
                 Control::Continue
@@ -957,7 +999,7 @@ impl Run {
 
 /// The run of `simulate`: start-up, onset by the case's rule, the whole response recorded.
 pub fn run(case: &Case) -> Result<Run> {
-    let settled = settle(case)?;
+    let settled = settle_to_onset(case)?;
     let t_on = case_onset_time(case, &settled)?;
     let y_on = case.onset_state(settled.state_at(t_on)?)?;
     let x_on = settled.memory_at(t_on)?;
@@ -994,16 +1036,8 @@ pub fn onset_time_at_phase(case: &Case, settled: &Settled, x_hull: f64, phase: f
     };
     let x = x_hull;
     let y_s = settled.state_at(case.t_settle)?;
-    let psi_s = case.phase_at(&wave, x, case.t_settle, &y_s) - phase;
-    // The phase falls when ω > k V cos μ (the usual case) and rises when the ship outruns
-    // the waves; the crest is where it passes a multiple of 2π.
-    let falling = wave.omega - wave.k * case.speed * wave.heading.cos() > 0.0;
-    let target = if falling {
-        2.0 * PI * (psi_s / (2.0 * PI)).floor()
-    } else {
-        2.0 * PI * (psi_s / (2.0 * PI)).ceil()
-    };
-    if (psi_s - target).abs() < 1e-12 {
+    let (falling, target) = onset_aim(case, &wave, x, phase, &y_s);
+    if target.is_nan() {
         return Ok(case.t_settle);
     }
     let segments = settled.dense.segments();
@@ -1034,6 +1068,26 @@ pub fn onset_time_at_phase(case: &Case, settled: &Settled, x_hull: f64, phase: f
     Err(Error::NoConvergence(format!(
         "the wave phase {phase:.3} rad did not reach x = {x_hull:.2} m within the start-up window"
     )))
+}
+
+/// Whether the wave phase at hull x (m) falls in time, and the multiple of 2π it crosses next
+/// after `t_settle` at the onset's `phase` (rad), from the state `y_s` at `t_settle`; NaN for
+/// the target when the phase is there already (the onset is `t_settle`).
+fn onset_aim(case: &Case, wave: &RegularWave, x: f64, phase: f64, y_s: &[f64; N]) -> (bool, f64) {
+    let psi_s = case.phase_at(wave, x, case.t_settle, y_s) - phase;
+    // The phase falls when ω > k V cos μ (the usual case) and rises when the ship outruns
+    // the waves; the crest is where it passes a multiple of 2π.
+    let falling = wave.omega - wave.k * case.speed * wave.heading.cos() > 0.0;
+    let target = if falling {
+        2.0 * PI * (psi_s / (2.0 * PI)).floor()
+    } else {
+        2.0 * PI * (psi_s / (2.0 * PI)).ceil()
+    };
+    if (psi_s - target).abs() < 1e-12 {
+        (falling, f64::NAN)
+    } else {
+        (falling, target)
+    }
 }
 
 /// What one response run measured.
