@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the core (BENCHMARKS.md): one pressure-integral evaluation on
 //! DTMB 5415 at the time-domain and fine densities, one 150 s `simulate` (following sea,
-//! 7.8 m/s, ω 0.6283, H = λ/40) and one 21-position `sweep`. Run: `cargo bench --bench core`.
+//! 7.8 m/s, ω 0.6283, H = λ/40), one 21-position `sweep`, and the simulate of the NumPy/SciPy
+//! comparison at rtol 1e-6. Run: `cargo bench --bench core`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use heelwave::api;
@@ -14,6 +15,9 @@ const FOLLOWING: &str = r#"{"speed_m_s":7.8,"wave":{"omega_rad_s":0.6283,"steepn
 /// The same without radiation or diffraction: heave and pitch are then undamped, and the
 /// integrator takes about twice the steps.
 const FOLLOWING_NONE: &str = r#"{"hydrodynamics":"none","speed_m_s":7.8,"wave":{"omega_rad_s":0.6283,"steepness":0.025,"heading_deg":0},"heeling":{"crest_position":0.7},"duration_s":150}"#;
+/// The case of the NumPy/SciPy comparison (BENCHMARKS.md, issue 30) at that implementation's
+/// own tolerances (rtol 1e-6, atol 1e-8): lever 0.5 m, crest at midship, no radiation.
+const PEER_CASE: &str = r#"{"wave":{"omega_rad_s":0.6283,"steepness":0.025,"heading_deg":0},"speed_m_s":7.8,"heeling":{"lever_m":0.5,"crest_position":0.5},"duration_s":150,"hydrodynamics":"none","solver":{"rtol":1e-6,"atol":1e-8}}"#;
 
 fn pressure(c: &mut Criterion) {
     for d in [MeshDensity::Coarse, MeshDensity::Fine] {
@@ -58,6 +62,10 @@ fn runs(c: &mut Criterion) {
             b.iter(|| api::sweep(&s, &req, None, &mut |_, _| {}).unwrap())
         });
     }
+    let s = Scenario::from_json(PEER_CASE).unwrap();
+    g.bench_function("simulate_150s_peer_case_rtol_1e-6/none", |b| {
+        b.iter(|| api::simulate(&s, None).unwrap())
+    });
     g.finish();
 }
 
