@@ -4,7 +4,8 @@
 //! chosen position along the hull, and run the response with the moment on ([`respond`]),
 //! measuring the dynamic angle (first peak), the largest roll, the mean roll it settles
 //! around, and capsize. A sweep shares one start-up across all crest positions: each branches
-//! from the stored dense output at its own onset.
+//! from the stored dense output at its own onset; a single run's start-up stops at the step of
+//! its own onset ([`settle_to_onset`]).
 //!
 //! Start-up in waves: the wave is ramped in over [`RAMP_PERIODS`] encounter periods and the
 //! motions get [`SETTLE_PERIODS`] more before the moment may start, so that the heave and pitch

@@ -10,8 +10,8 @@
 //! Depends on: `fast_math`, wide.
 
 use crate::fast_math::{
-    exp_near_zero, sin_cos_reduced, Exp11, Exp15, Exp9, SmallExp, COS_TAYLOR, EXP_TAYLOR,
-    PIO2_1, PIO2_1T, SHIFT, SIN_TAYLOR,
+    exp_near_zero, sin_cos_reduced, Exp11, Exp15, Exp9, SmallExp, COS_TAYLOR, EXP_TAYLOR, PIO2_1,
+    PIO2_1T, SHIFT, SIN_TAYLOR,
 };
 use wide::{f64x4, CmpEq, CmpLe, CmpLt};
 
@@ -147,7 +147,17 @@ mod tests {
         let mut xs: Vec<f64> = (0..4000)
             .map(|i| (i as f64 * 0.618_033_988_75 - 1234.5) * 0.37)
             .collect();
-        xs.extend([0.0, -0.0, 0.5, -0.5, 0.5000001, 1e5, -2e6, f64::NAN, f64::INFINITY]);
+        xs.extend([
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            0.5000001,
+            1e5,
+            -2e6,
+            f64::NAN,
+            f64::INFINITY,
+        ]);
         xs.extend((0..400).map(|i| (i as f64 - 200.0) * 0.003));
         while xs.len() % LANES != 0 {
             xs.push(0.25);
@@ -156,8 +166,14 @@ mod tests {
             let x = f64x4::new([ch[0], ch[1], ch[2], ch[3]]);
             let (s, c) = sin_cos_reduced4(x);
             let want: Vec<(f64, f64)> = ch.iter().map(|&v| sin_cos_reduced(v)).collect();
-            assert_eq!(bits(s), want.iter().map(|w| w.0.to_bits()).collect::<Vec<_>>()[..]);
-            assert_eq!(bits(c), want.iter().map(|w| w.1.to_bits()).collect::<Vec<_>>()[..]);
+            assert_eq!(
+                bits(s),
+                want.iter().map(|w| w.0.to_bits()).collect::<Vec<_>>()[..]
+            );
+            assert_eq!(
+                bits(c),
+                want.iter().map(|w| w.1.to_bits()).collect::<Vec<_>>()[..]
+            );
             let small = x * splat(1e-3);
             let e: Vec<u64> = small
                 .to_array()
@@ -165,14 +181,22 @@ mod tests {
                 .map(|&v| exp_near_zero(v).to_bits())
                 .collect();
             assert_eq!(bits(exp_near_zero4(small))[..], e[..], "{ch:?}");
-            let e: Vec<u64> = x.to_array().iter().map(|&v| exp_near_zero(v).to_bits()).collect();
+            let e: Vec<u64> = x
+                .to_array()
+                .iter()
+                .map(|&v| exp_near_zero(v).to_bits())
+                .collect();
             let got = bits(exp_near_zero4(x));
             for (g, w) in got.iter().zip(&e) {
                 // NaN lanes: any NaN.
                 assert!(g == w || (f64::from_bits(*g).is_nan() && f64::from_bits(*w).is_nan()));
             }
             for (r, f4, f1) in [
-                (Exp9::RANGE, Exp9::exp4 as fn(f64x4) -> f64x4, Exp9::exp as fn(f64) -> f64),
+                (
+                    Exp9::RANGE,
+                    Exp9::exp4 as fn(f64x4) -> f64x4,
+                    Exp9::exp as fn(f64) -> f64,
+                ),
                 (Exp11::RANGE, Exp11::exp4, Exp11::exp),
                 (0.5, Exp15::exp4, Exp15::exp),
             ] {

@@ -3,18 +3,23 @@
 //! with [`WaveAt`](super::WaveAt)) to round-off. This is where the time domain spends its time; the plain path stays as its
 //! reference (a test holds the two to 1e-10, and `Model::plain_integral` runs whole cases on
 //! the plain one).
-//! Depends on: `pressure` (pose, loads, workspace), `hull::BodyMesh`, `waves`, `fast_math`,
-//! nalgebra.
+//! Depends on: `pressure` (pose, loads, workspace), `pressure::lanes` (the four-lane vertex
+//! and edge work), `hull::BodyMesh`, `waves`, `fast_math`, nalgebra, wide.
 
+use super::lanes::{exp_near_zero4, sin_cos_reduced4, LaneExp, LANES};
 use super::{Loads, Pose, Workspace};
 use crate::fast_math::{
     exp_near_zero, sin_cos_near_zero, sin_cos_reduced, Exp11, Exp15, Exp9, SmallExp,
 };
-use super::lanes::{exp_near_zero4, sin_cos_reduced4, LaneExp, LANES};
 use crate::hull::BodyMesh;
 use crate::waves::RegularWave;
 use nalgebra::Vector3;
 use wide::f64x4;
+
+/// Whether the vertex and edge loops run four lanes at a time (`lanes`): natively (SSE2 on
+/// baseline x86-64) and in WebAssembly built with `+simd128`; in WebAssembly without it
+/// `wide`'s vectors are plain arrays, and the scalar loops (the same numbers) do all the work.
+const USE_LANES: bool = cfg!(any(not(target_arch = "wasm32"), target_feature = "simd128"));
 
 /// A point of a wetted piece with the quantities [`wave_loads`] interpolates exactly:
 /// Earth position, cos and sin of half the wave phase, and e^{−kZ/2}.
@@ -82,6 +87,8 @@ impl WavePoint {
 ///   weights fixed in the body frame, the sum rotated to Earth axes once; no per-triangle
 ///   cross product or midpoint;
 /// - the vertex quantities are a structure of arrays written in place, the depths dense;
+/// - the vertices and the edges are done four at a time on `wide` lanes (`lanes`),
+///   bit-identical to the scalar functions, and summed in the same order;
 /// - dry triangles cost three comparisons; the few cut by the surface are clipped as
 ///   [`clip_triangle`](crate::hull::clip::clip_triangle) does, their cut points carrying the
 ///   same half-angle quantities (rotated and scaled along the edge by small-argument
@@ -180,7 +187,7 @@ fn place_vertices(mesh: &BodyMesh, f: &Frame, ws: &mut Workspace) {
     // Four vertices at a time (`lanes`): their Earth positions one by one (as the scalar
     // path), the half-angle sin/cos and e^{−kZ/2} on four lanes, bit-identical to
     // `wave_point`; a chunk wholly above the highest crest skips the lanes.
-    let whole = n - n % LANES;
+    let whole = if USE_LANES { n - n % LANES } else { 0 };
     for i in (0..whole).step_by(LANES) {
         let e: [Vector3<f64>; LANES] = std::array::from_fn(|j| f.g + f.r * mesh.vertices[i + j]);
         let dry: [bool; LANES] = std::array::from_fn(|j| e[j].z < -f.amp);
@@ -243,7 +250,7 @@ fn wet_edges<E: LaneExp>(
     // lane, bit-identical), then summed in the edges' order as the scalar loop does, so the
     // sum is the same to the last bit. A chunk with no wet edge costs its comparisons only.
     let n = mesh.edges.len();
-    let whole = n - n % LANES;
+    let whole = if USE_LANES { n - n % LANES } else { 0 };
     let (amp, neg_k) = (f64x4::splat(f.amp), f64x4::splat(-f.k));
     for i in (0..whole).step_by(LANES) {
         let ends: [[usize; 2]; LANES] = std::array::from_fn(|j| {

@@ -15,10 +15,11 @@
 //!
 //! Layout: this module holds the pose, the free surfaces, the plain integral
 //! ([`pressure_loads`], [`for_each_wetted`]) and the still-water properties ([`immersed`]);
-//! [`lean_wave`] holds the fast path in a regular wave ([`wave_loads`]). The mesh they read,
+//! [`lean_wave`] holds the fast path in a regular wave ([`wave_loads`]), `lanes` its four-lane
+//! arithmetic. The mesh they read,
 //! [`BodyMesh`], is built in `hull::body_mesh`.
-//! Depends on: `hull` (body mesh, clipping), `waves`, `fast_math` (through `lean_wave`),
-//! nalgebra.
+//! Depends on: `hull` (body mesh, clipping), `waves`, `fast_math` (through `lean_wave` and
+//! `lanes`), nalgebra, wide (through `lanes`).
 
 mod lanes;
 pub mod lean_wave;
