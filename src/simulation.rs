@@ -938,7 +938,7 @@ fn settle_with(case: &Case, t_end: f64, onset: Option<(f64, f64)>) -> Result<Set
                     if target.is_nan() {
                         reached = true; // the onset is at t_settle itself
                     } else if s.t1 > case.t_settle {
-                        let g1 = case.phase_at(wave, *x, s.t1, &s.y1) - phase - target;
+                        let g1 = case.phase_at(wave, *x, s.t1, s.y1) - phase - target;
                         reached = if falling { g1 <= 0.0 } else { g1 >= 0.0 };
                     }
                 }
