@@ -330,6 +330,7 @@ pub fn simulate_in(
             elevation_m: profile.iter().map(|p| p.1).collect(),
         },
         notes: case.notes.clone(),
+        damping: damping_out(&case),
         moment_cause: case.moment_cause.clone(),
         angle_limits: crate::outputs::AngleLimits::new(
             r.dynamic_angle.map(|d| d.0.to_degrees()),
@@ -420,6 +421,7 @@ pub fn sweep_positions(
         energy_balance_dynamic_angle_deg: case.heeling.dynamic_angle_deg,
         lever_m: case.heeling.lever_m,
         stats: Some(stats.into()),
+        damping: damping_out(case),
         ..SweepOut::default()
     };
     for b in branches {
@@ -614,7 +616,7 @@ pub fn mathieu_with(
         0.5 * (gm.gm_max_m + gm.gm_min_m),
         0.5 * (gm.gm_max_m - gm.gm_min_m),
     );
-    let alpha = inputs.roll_damping.0;
+    let alpha = inputs.damping().alpha_per_s;
     let point = ince_strutt::operating_point(gm_m, gm_a, we, ship.kxx, ship.g, alpha)?;
     let chart = ince_strutt::stability_chart(MATHIEU_DELTA, MATHIEU_EPSILON, point.damping)?;
     Ok(MathieuOut {
@@ -901,6 +903,9 @@ pub fn probability(
         (None, None) => (None, "none"),
     };
     let mut notes = case.notes.clone();
+    if let Some(w) = zero_damping_warning(&inputs, "the exceedance probabilities") {
+        notes.insert(0, w);
+    }
     match (request.downflooding_deg, case.downflooding) {
         (Some(d), Some(s)) if (d.to_radians() - s).abs() > 1e-12 => notes.push(format!(
             "downflooding threshold {}° from the option, not the scenario's criteria.downflooding_angle_deg {}°",
@@ -941,6 +946,7 @@ pub fn probability(
         downflooding_angle_deg: downflooding.map(f64::to_degrees),
         downflooding_source: downflooding_source.into(),
         notes,
+        damping: damping_out(&case),
         part: request.part,
         ..Default::default()
     };
@@ -1129,7 +1135,28 @@ pub fn roll_stats(
         natural_roll_period_s: case.roll_period,
         hydrodynamics: case.hydro.method.clone(),
         stats: r.stats.into(),
-        notes: case.notes.iter().chain(&r.notes).cloned().collect(),
+        notes: zero_damping_warning(&quiet, "the roll statistics")
+            .into_iter()
+            .chain(case.notes.iter().chain(&r.notes).cloned())
+            .collect(),
+        damping: damping_out(&case),
+    })
+}
+
+/// The output's `damping`: the damping the case used, unless it is the hull file's (the
+/// built-in hulls' outputs stay as they were).
+fn damping_out(case: &Case) -> Option<crate::roll_damping::DampingUsed> {
+    (case.damping_used.source != crate::roll_damping::Source::HullFile)
+        .then(|| case.damping_used.clone())
+}
+
+/// The loud warning of an irregular-sea output whose roll damping is zero by the user's
+/// choice (`damping` given as 0 and 0): `what` has no physical meaning then.
+fn zero_damping_warning(inputs: &Inputs, what: &str) -> Option<String> {
+    inputs.roll_damping.zero_by_choice().then(|| {
+        format!(
+            "WARNING: the roll damping is zero as given (damping.alpha_per_s = damping.beta_per_rad = 0): the roll is undamped and {what} have no physical meaning; remove the damping fields to use Ikeda's estimate from the hull form, or give measured values"
+        )
     })
 }
 

@@ -80,8 +80,9 @@ pub struct Inputs {
     pub hydrodynamics: Hydrodynamics,
     /// Constant radiation coefficients or the heave–pitch radiation memory.
     pub radiation: crate::radiation::Radiation,
-    /// Roll damping: linear α (1/s) and quadratic β (1/rad).
-    pub roll_damping: (f64, f64),
+    /// Roll damping: linear α (1/s) and quadratic β (1/rad), where each comes from, and
+    /// Ikeda's estimate when one is needed (computed on first use: [`Inputs::damping`]).
+    pub roll_damping: crate::roll_damping::RollDamping,
     /// The regular wave, without the start-up ramp; `None` is still water (or the sea).
     pub wave: Option<RegularWave>,
     /// The irregular sea, without the start-up ramp (never together with `wave`).
@@ -103,6 +104,12 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The roll damping the time domain uses (α 1/s, β 1/rad) with its source; Ikeda's
+    /// estimate at the scenario's speed is computed here the first time it is asked for.
+    pub fn damping(&self) -> crate::roll_damping::DampingUsed {
+        self.roll_damping.resolve(&self.ship, self.speed)
+    }
+
     /// The wave of a command that runs in a regular wave only (`command` as named in
     /// [`crate::command_seas::COMMAND_SEAS`], `what` names it in the message), or the
     /// error [`crate::command_seas::check`] gives.

@@ -48,6 +48,7 @@ pub mod radiation;
 pub mod reproduce;
 pub mod requests;
 pub mod resolve;
+pub mod roll_damping;
 pub mod scenario;
 pub mod schema;
 pub mod sea;

@@ -282,6 +282,10 @@ pub struct SimulationOut {
     pub wave_profile: WaveProfile,
     /// What was assumed or left out.
     pub notes: Vec<String>,
+    /// The roll damping used, its source and (when estimated) Ikeda's components; absent
+    /// when it is the hull file's (the built-in DTMB 5415: the paper's α and β).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping: Option<crate::roll_damping::DampingUsed>,
     /// Where the moment comes from, in words (as for `heeling`).
     pub moment_cause: String,
     /// Where the roll stands against the angles that matter.
@@ -452,6 +456,10 @@ pub struct SweepOut {
     pub lever_m: f64,
     /// Integrator statistics of the whole sweep (shared start-up once).
     pub stats: Option<StatsOut>,
+    /// The roll damping used, its source and (when estimated) Ikeda's components; absent
+    /// when it is the hull file's (the built-in DTMB 5415: the paper's α and β).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping: Option<crate::roll_damping::DampingUsed>,
 }
 
 /// Output of `coefficients`: arrays aligned with `omega_rad_s`.
@@ -824,6 +832,10 @@ pub struct ProbabilityOut {
     pub downflooding_source: String,
     /// What was assumed or left out.
     pub notes: Vec<String>,
+    /// The roll damping used, its source and (when estimated) Ikeda's components; absent
+    /// when it is the hull file's (the built-in DTMB 5415: the paper's α and β).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping: Option<crate::roll_damping::DampingUsed>,
 }
 
 /// A fitted distribution of roll maxima.
@@ -874,4 +886,8 @@ pub struct RollStatsOut {
     pub stats: StatsOut,
     /// What was assumed or left out.
     pub notes: Vec<String>,
+    /// The roll damping used, its source and (when estimated) Ikeda's components; absent
+    /// when it is the hull file's (the built-in DTMB 5415: the paper's α and β).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping: Option<crate::roll_damping::DampingUsed>,
 }

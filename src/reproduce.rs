@@ -263,6 +263,9 @@ pub struct Core {
     /// The rules' verdicts at the paper's loading (`heelwave criteria` on `{}`), for the
     /// Level 1 checks of the second generation criteria.
     pub criteria: crate::outputs::CriteriaOut,
+    /// Ikeda's roll damping from the hull form at the paper's loading, at rest and without
+    /// bilge keels (`roll_damping::estimate`), beside the paper's decay-test α and β.
+    pub ikeda: crate::roll_damping::Estimate,
 }
 
 /// The Capytaine 3.0 results for DTMB 5415 in WAMIT format (zero speed, head and following seas;
@@ -389,6 +392,11 @@ pub fn core(progress: Progress) -> Result<Core> {
         };
         panel_code.push((case, first_swing_sweep(&s).map_err(relative)));
     }
+    progress("roll damping from the hull form (Ikeda)");
+    let ikeda = {
+        let inputs = crate::resolve::resolve(&base, None)?;
+        crate::roll_damping::estimate(&inputs.ship, None, 0.0)?
+    };
     Ok(Core {
         panel_code,
         figure_runs,
@@ -401,6 +409,7 @@ pub fn core(progress: Progress) -> Result<Core> {
         gm,
         sweeps,
         criteria,
+        ikeda,
     })
 }
 
@@ -600,6 +609,46 @@ fn rows(core: &Core) -> Vec<Row> {
             note: statement_note(core, &st, head_te),
         });
     }
+    // Ikeda's estimate from the form beside the paper's decay-test values: a report of the
+    // difference (the tolerance is the periods' 0.5 %, which a component method is not
+    // expected to meet; the note says what the estimate leaves out).
+    let e = &core.ikeda;
+    let c = &e.components;
+    let ikeda_note = format!(
+        "Ikeda's component method (ITTC 7.5-02-07-04.5) from the hull form at the natural \
+         roll frequency {} rad/s, at rest, without bilge keels (the hull file gives none; \
+         the paper's α and β are fitted to a measured decay), fitted over roll amplitudes \
+         5–25°; the components at 10° (N·m·s/rad): friction {}, wave {}, eddy {}{}",
+        fixed(e.omega_rad_s, 4),
+        fixed(c.friction, 0),
+        fixed(c.wave, 0),
+        fixed(c.eddy, 0),
+        if e.notes.is_empty() {
+            String::new()
+        } else {
+            format!("; {}", e.notes.join("; "))
+        }
+    );
+    rows.push(Row {
+        quantity: "roll damping α, Ikeda's estimate from the form".into(),
+        paper_text: "0.0085 (decay test)".into(),
+        paper: 0.0085,
+        ours: e.alpha_per_s,
+        unit: "1/s",
+        decimals: 4,
+        tolerance: hydro_tol(0.0085),
+        note: ikeda_note.clone(),
+    });
+    rows.push(Row {
+        quantity: "roll damping β, Ikeda's estimate from the form".into(),
+        paper_text: "0.1237 (decay test)".into(),
+        paper: 0.1237,
+        ours: e.beta_per_rad,
+        unit: "1/rad",
+        decimals: 4,
+        tolerance: hydro_tol(0.1237),
+        note: ikeda_note,
+    });
     rows
 }
 

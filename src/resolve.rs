@@ -111,9 +111,7 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
             phase_at_g: h.phase_at_g_deg.map(f64::to_radians),
             cause,
         },
-        officer: scenario
-            .criteria
-            .officer_inputs(scenario.loading.free_surface_moment_t_m),
+        officer: officer_inputs(scenario)?,
         free_surface_rise_m: scenario.loading.free_surface_moment_t_m * 1000.0 / ship.mass,
         duration: scenario.duration_s,
         initial_heel: scenario.initial_heel_deg.to_radians(),
@@ -125,6 +123,31 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
         ship,
         notes,
     })
+}
+
+/// The officer's inputs of a scenario, the bilge-keel area from `bilge_keels` when they are
+/// given (2 × length × breadth; `criteria.bilge_keel_area_m2` alone still works, and both
+/// must then agree).
+fn officer_inputs(scenario: &Scenario) -> Result<crate::criteria::OfficerInputs> {
+    let mut officer = scenario
+        .criteria
+        .officer_inputs(scenario.loading.free_surface_moment_t_m);
+    if let Some(k) = &scenario.bilge_keels {
+        let area = k.to_core().total_area_m2();
+        let given = scenario.criteria.bilge_keel_area_m2;
+        if given > 0.0 && (given - area).abs() > 1e-6 * area.max(1.0) {
+            return Err(Error::field(
+                "criteria.bilge_keel_area_m2",
+                given,
+                format!(
+                    "contradicts bilge_keels ({area:.2} m² = 2 × {} m × {} m): give the keels once, in bilge_keels",
+                    k.length_m, k.breadth_m
+                ),
+            ));
+        }
+        officer.bilge_keel_area_m2 = area;
+    }
+    Ok(officer)
 }
 
 /// The heeling moment of a scenario's `heeling.cause` on `ship` (as loaded, its
@@ -532,17 +555,20 @@ impl Scenario {
         Ok(mass)
     }
 
-    /// Roll damping (α 1/s, β 1/rad): the scenario's, else the hull file's, else zero.
-    pub fn damping_of(&self, hull: &Hull) -> (f64, f64) {
-        (
-            self.damping
-                .alpha_per_s
-                .or(hull.particulars.alpha_per_s)
-                .unwrap_or(0.0),
-            self.damping
-                .beta_per_rad
-                .or(hull.particulars.beta_per_rad)
-                .unwrap_or(0.0),
+    /// Roll damping (α 1/s, β 1/rad), each the scenario's, else the hull file's, else
+    /// Ikeda's estimate from the hull form with the scenario's bilge keels (computed when a
+    /// command first needs it: [`Inputs::damping`]).
+    pub fn damping_of(&self, hull: &Hull) -> crate::roll_damping::RollDamping {
+        use crate::roll_damping::Source;
+        let pick = |given: Option<f64>, file: Option<f64>| match (given, file) {
+            (Some(v), _) => Some((v, Source::Given)),
+            (None, Some(v)) => Some((v, Source::HullFile)),
+            (None, None) => None,
+        };
+        crate::roll_damping::RollDamping::new(
+            pick(self.damping.alpha_per_s, hull.particulars.alpha_per_s),
+            pick(self.damping.beta_per_rad, hull.particulars.beta_per_rad),
+            self.bilge_keels.as_ref().map(|k| k.to_core()),
         )
     }
 }

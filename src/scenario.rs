@@ -51,9 +51,16 @@ pub struct Scenario {
     /// Water density and gravity.
     #[serde(deserialize_with = "objects::water")]
     pub water: Water,
-    /// Roll damping; absent fields come from the hull file.
+    /// Roll damping; absent fields come from the hull file, else from the hull form
+    /// (Ikeda's component method, `roll_damping`).
     #[serde(deserialize_with = "objects::damping")]
     pub damping: Damping,
+    /// Bilge keels, one each side; `None`: none (or only `criteria.bilge_keel_area_m2`).
+    #[serde(
+        deserialize_with = "objects::bilge_keels",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub bilge_keels: Option<BilgeKeels>,
     /// Regular wave; `None` is still water.
     #[serde(deserialize_with = "objects::wave")]
     pub wave: Option<Wave>,
@@ -113,6 +120,19 @@ mod objects {
         Option::<W>::deserialize(d).map(|w| w.map(|w| w.0))
     }
 
+    /// `bilge_keels`: null (none) or an object.
+    pub fn bilge_keels<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> std::result::Result<Option<BilgeKeels>, D::Error> {
+        struct K(BilgeKeels);
+        impl<'de> Deserialize<'de> for K {
+            fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<K, D::Error> {
+                crate::input::object(d, "`bilge_keels`").map(K)
+            }
+        }
+        Option::<K>::deserialize(d).map(|k| k.map(|k| k.0))
+    }
+
     /// `sea_state`: null (no irregular sea) or an object.
     pub fn sea_state<'de, D: Deserializer<'de>>(
         d: D,
@@ -139,6 +159,7 @@ impl Default for Scenario {
             loading: Loading::default(),
             water: Water::default(),
             damping: Damping::default(),
+            bilge_keels: None,
             wave: None,
             sea_state: None,
             speed_m_s: 0.0,
@@ -200,6 +221,30 @@ pub struct Damping {
     pub alpha_per_s: Option<f64>,
     /// Quadratic roll damping β (1/rad): the term β I'x |p| p.
     pub beta_per_rad: Option<f64>,
+}
+
+/// Bilge keels, one each side of the hull (m).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BilgeKeels {
+    /// Length of each keel (m).
+    pub length_m: f64,
+    /// Breadth (height) of each keel, normal to the hull (m).
+    pub breadth_m: f64,
+    /// Distance from the roll axis (G) to the keel (m); `None`: at the 45° point of the
+    /// midship bilge, as the ITTC procedure places it.
+    pub distance_from_roll_axis_m: Option<f64>,
+}
+
+impl BilgeKeels {
+    /// The core's keels.
+    pub fn to_core(&self) -> crate::roll_damping::BilgeKeels {
+        crate::roll_damping::BilgeKeels {
+            length_m: self.length_m,
+            breadth_m: self.breadth_m,
+            distance_from_roll_axis_m: self.distance_from_roll_axis_m,
+        }
+    }
 }
 
 /// A regular wave.
@@ -716,6 +761,20 @@ impl Scenario {
             (&schema::GRAVITY, Some(self.water.gravity_m_s2)),
             (&schema::ALPHA, self.damping.alpha_per_s),
             (&schema::BETA, self.damping.beta_per_rad),
+            (
+                &schema::BILGE_KEEL_LENGTH,
+                self.bilge_keels.as_ref().map(|k| k.length_m),
+            ),
+            (
+                &schema::BILGE_KEEL_BREADTH,
+                self.bilge_keels.as_ref().map(|k| k.breadth_m),
+            ),
+            (
+                &schema::BILGE_KEEL_DISTANCE,
+                self.bilge_keels
+                    .as_ref()
+                    .and_then(|k| k.distance_from_roll_axis_m),
+            ),
             (&schema::FREE_SURFACE, Some(l.free_surface_moment_t_m)),
             (&schema::HULL_LPP, self.hull_lpp_m),
             (&schema::HULL_AP, self.hull_ap_x_m),
@@ -871,6 +930,7 @@ mod schema_tests {
                 "loading":{"displacement_t":8635,"draft_m":6.2,"kg_m":7.5,"lcg_m":70,"kxx_m":6.9,"kyy_m":36.8,
                            "free_surface_moment_t_m":100},
                 "damping":{"alpha_per_s":0.01,"beta_per_rad":0.1},
+                "bilge_keels":{"length_m":40,"breadth_m":0.4,"distance_from_roll_axis_m":8},
                 "wave":{"omega_rad_s":0.6,"height_m":2,"steepness":0.02,"heading_deg":0},
                 "heeling":{"lever_m":0.5,"target_dynamic_angle_deg":30,"phase_at_g_deg":180,
                            "cause":{"kind":"crane_lift","moment_kn_m":1,"weight_t":50,"transverse_m":5,

@@ -229,7 +229,7 @@ pub const ALPHA: FieldSpec = number(
     Bound::at(0.0),
     Bound::at(10.0),
     true,
-    "linear roll damping α, the term 2α I'x φ̇; absent: the hull file's, else 0",
+    "linear roll damping α, the term 2α I'x φ̇; absent: the hull file's, else Ikeda's estimate from the hull form",
 );
 /// `damping.beta_per_rad`.
 pub const BETA: FieldSpec = number(
@@ -238,7 +238,42 @@ pub const BETA: FieldSpec = number(
     Bound::at(0.0),
     Bound::at(100.0),
     true,
-    "quadratic roll damping β, the term β I'x |φ̇| φ̇; absent: the hull file's, else 0",
+    "quadratic roll damping β, the term β I'x |φ̇| φ̇; absent: the hull file's, else Ikeda's estimate from the hull form",
+);
+/// `bilge_keels`.
+pub const BILGE_KEELS: FieldSpec = other(
+    "bilge_keels",
+    Kind::Object,
+    true,
+    &[],
+    "bilge keels, one each side: in the roll damping (Ikeda) and, as their area 2 × length × breadth, in the criteria; absent or null: none",
+);
+/// `bilge_keels.length_m`.
+pub const BILGE_KEEL_LENGTH: FieldSpec = number(
+    "bilge_keels.length_m",
+    "m",
+    Bound::at(0.0),
+    Bound::at(1000.0),
+    false,
+    "length of each bilge keel",
+);
+/// `bilge_keels.breadth_m`.
+pub const BILGE_KEEL_BREADTH: FieldSpec = number(
+    "bilge_keels.breadth_m",
+    "m",
+    Bound::at(0.0),
+    Bound::at(10.0),
+    false,
+    "breadth (height) of each bilge keel, normal to the hull",
+);
+/// `bilge_keels.distance_from_roll_axis_m`.
+pub const BILGE_KEEL_DISTANCE: FieldSpec = number(
+    "bilge_keels.distance_from_roll_axis_m",
+    "m",
+    Bound::beyond(0.0),
+    Bound::at(100.0),
+    true,
+    "distance from the roll axis (G) to the bilge keel; absent: the 45° point of the midship bilge (ITTC 7.5-02-07-04.5)",
 );
 /// `wave`.
 pub const WAVE: FieldSpec = other(
@@ -898,6 +933,10 @@ pub const FIELDS: &[FieldSpec] = &[
     GRAVITY,
     ALPHA,
     BETA,
+    BILGE_KEELS,
+    BILGE_KEEL_LENGTH,
+    BILGE_KEEL_BREADTH,
+    BILGE_KEEL_DISTANCE,
     WAVE,
     OMEGA,
     HEIGHT,

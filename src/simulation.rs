@@ -100,6 +100,9 @@ pub struct Case {
     pub speed: f64,
     /// Roll damping (α 1/s, β 1/rad).
     pub damping: (f64, f64),
+    /// The same with its source and, when estimated, Ikeda's components (the outputs'
+    /// `damping`).
+    pub damping_used: crate::roll_damping::DampingUsed,
     /// Radiation and diffraction coefficients at the encounter frequency; `method` says where
     /// they come from.
     pub hydro: Coefficients,
@@ -165,6 +168,10 @@ impl Case {
     pub fn with_setup(inputs: &Inputs, setup: &dyn crate::setup::Setup) -> Result<Case> {
         let ship = inputs.ship.clone();
         let mut notes = inputs.notes.clone();
+        let damping_used = inputs.damping();
+        if damping_used.source != crate::roll_damping::Source::HullFile {
+            notes.push(damping_used.note.clone());
+        }
         let stability = setup.stability(&ship)?;
         let cause = CaseMoment::new(inputs, &ship, &stability)?;
         let heeling = cause.heeling;
@@ -295,7 +302,8 @@ impl Case {
             wave,
             sea,
             speed,
-            damping: inputs.roll_damping,
+            damping: (damping_used.alpha_per_s, damping_used.beta_per_rad),
+            damping_used,
             hydro,
             restoring,
             shape: inputs.moment.shape,
