@@ -875,7 +875,12 @@ pub fn markdown(core: &Core) -> String {
             o.capsized.iter().filter(|c| **c).count()
         );
     }
-    statements_section(core, rows.len() - statements().len(), &mut s);
+    // The statements' rows follow the GM range row (the rows after them are appended).
+    let first_statement = rows
+        .iter()
+        .position(|r| r.quantity.starts_with("GM range in waves"))
+        .map_or(rows.len() - statements().len(), |i| i + 1);
+    statements_section(core, first_statement, &mut s);
     panel_code_section(core, &mut s);
     level1_section(core, &mut s);
     s

@@ -400,7 +400,13 @@ pub fn wave_zero_speed_hat(bd: f64, cb: f64, cm: f64, ogd: f64, omega_hat: f64) 
 pub fn wave(form: &HullForm, w: &Water, omega: f64, speed: f64) -> f64 {
     let b = form.beam;
     let omega_hat = omega * (b / (2.0 * w.g)).sqrt();
-    let hat = wave_zero_speed_hat(b / form.draft, form.cb, form.cm, form.og / form.draft, omega_hat);
+    let hat = wave_zero_speed_hat(
+        b / form.draft,
+        form.cb,
+        form.cm,
+        form.og / form.draft,
+        omega_hat,
+    );
     let b_w0 = hat * w.rho * form.volume * b * b / (b / (2.0 * w.g)).sqrt();
     b_w0 * wave_speed_factor(omega, speed, form.draft, w.g)
 }
@@ -691,7 +697,14 @@ pub fn estimate(ship: &Ship, keels: Option<&BilgeKeels>, speed: f64) -> Result<E
         g: ship.g,
         nu: SEA_WATER_NU,
     };
-    estimate_on(&form, keels, &water, omega, speed, ship.mass * ship.kxx * ship.kxx)
+    estimate_on(
+        &form,
+        keels,
+        &water,
+        omega,
+        speed,
+        ship.mass * ship.kxx * ship.kxx,
+    )
 }
 
 /// [`estimate`] on a given form at a given reference frequency `omega` (rad/s) and roll
@@ -876,9 +889,7 @@ impl RollDamping {
     /// neither given nor in the hull file; when it cannot be made the missing coefficient is
     /// 0 and the note says why.
     pub fn resolve(&self, ship: &Ship, speed: f64) -> DampingUsed {
-        self.used
-            .get_or_init(|| self.compute(ship, speed))
-            .clone()
+        self.used.get_or_init(|| self.compute(ship, speed)).clone()
     }
 
     fn compute(&self, ship: &Ship, speed: f64) -> DampingUsed {
@@ -918,9 +929,7 @@ impl RollDamping {
             }
         }
         if let Some(w) = why {
-            note.push_str(&format!(
-                "; NO ROLL DAMPING from the hull form: {w}"
-            ));
+            note.push_str(&format!("; NO ROLL DAMPING from the hull form: {w}"));
         }
         if self.zero_by_choice() {
             note.push_str("; zero as given: the roll is undamped");

@@ -28,7 +28,10 @@ fn scenarios() -> Vec<(&'static str, Scenario)> {
     };
     vec![
         ("dtmb5415", Scenario::default()),
-        ("parametric", dims("parametric", r#","midship_coefficient":0.98"#)),
+        (
+            "parametric",
+            dims("parametric", r#","midship_coefficient":0.98"#),
+        ),
         // The cargo parent keeps its own CM (0.99).
         ("cargo", dims("cargo", "")),
     ]
@@ -159,7 +162,21 @@ fn components_match_rolldecay_estimators() {
         // Bilge keels' normal force: 0.6.0 has f where the procedure's velocity squared
         // gives f² (f = 1 + 0.3 e^(−160(1−σ)): 1.000 to 1.01 on these forms' midships).
         let f = roll_damping::keel_velocity_factor(form.cm);
-        check("bilge keel normal", ours.bilge_keel_normal / f, get("B_BKN"), 0.10);
+        check(
+            "bilge keel normal",
+            ours.bilge_keel_normal / f,
+            get("B_BKN"),
+            0.10,
+        );
+        // Reported, not bounded (the reasons above for the eddy; for the keels' hull
+        // pressure 0.6.0 writes A with m7³ for m7², B with m2²/(3(H0 − 0.215/m1)) for
+        // m4³/(3(H0 − 0.215 m1)), and leaves out f²).
+        eprintln!(
+            "{} ω {w} U {u}: eddy heelwave/rolldecay {:.3}, keels' hull pressure {:.3}",
+            c["hull"],
+            ours.eddy / get("B_E"),
+            ours.bilge_keel_hull_pressure / get("B_BKH")
+        );
     }
     eprintln!("largest relative differences: {worst:?}");
 }
@@ -191,35 +208,45 @@ fn box_with_bilge_keels_by_hand() {
         nu: 1.1883e-6,
     };
     let (w, phi) = (0.5, 0.2);
-    // f = 1 + 0.3 e^0 = 1.3 (σ = 1).
-    let f = 1.3;
-    // C_D = 22.5 × 0.4/(π × 12 × 0.2 × 1.3) + 2.4 = 9/9.8018 + 2.4 = 3.31819.
+    // f = 1 + 0.3 e^0 = 1.3 (σ = 1), f² = 1.69.
+    assert_eq!(roll_damping::keel_velocity_factor(1.0), 1.3);
+    // C_D = 22.5 × 0.4/(π × 12 × 0.2 × 1.3) + 2.4 = 9/9.80177 + 2.4 = 3.31820.
     let cd = 22.5 * 0.4 / (PI * 12.0 * 0.2 * 1.3) + 2.4;
-    assert!((cd - 3.318_19).abs() < 1e-5);
+    assert!((cd - 3.318_20).abs() < 1e-5);
     // B_BKN = (8/3π) ρ r³ ω φa b f² C_D L = 0.848826 × 1025 × 1728 × 0.1 × 0.4 × 1.69 × 3.31819 × 40.
     let bkn = 8.0 / (3.0 * PI) * 1025.0 * 1728.0 * 0.5 * 0.2 * 0.4 * 1.69 * cd * 40.0;
     let got = roll_damping::bilge_keel_normal(&form, &keels, &water, w, phi);
     assert!((got / bkn - 1.0).abs() < 1e-12, "{got} against {bkn}");
-    assert!((bkn / 1.3158e7 - 1.0).abs() < 1e-3, "{bkn}");
+    assert!((bkn / 1.348_95e7 - 1.0).abs() < 1e-5, "{bkn}");
     // Hull pressure, R = 0: m1 = 0, m2 = 0, m3 = 1, m4 = H0 = 10/7; S0 = 0.3π × 1.3 × 12 × 0.2
     // + 1.95 × 0.4 = 2.94053 + 0.78 = 3.72053 > 0.25π R = 0, so m7 = S0/d = 0.531504,
-    // m8 = m7; A = (m3 + m4) m8 − m7² = 2.428571 × 0.531504 − 0.282497 = 0.508299;
+    // m8 = m7; A = (m3 + m4) m8 − m7² = 2.428571 × 0.531504 − 0.282497 = 1.008299;
     // B = m4³/(3 H0) + (1)(2)/(6) = H0²/3 + 1/3 = 0.680272 + 0.333333 = 1.013605.
     let p = roll_damping::keel_pressure(&form, &keels, phi);
     let s0 = 0.3 * PI * 1.3 * 12.0 * 0.2 + 1.95 * 0.4;
     assert!((p.s0 - s0).abs() < 1e-12 && (s0 - 3.720_53).abs() < 1e-5);
     let m7 = s0 / 7.0;
     let a = (1.0 + 10.0 / 7.0) * m7 - m7 * m7;
-    assert!((p.a - a).abs() < 1e-12 && (a - 0.508_299).abs() < 1e-5, "{}", p.a);
+    assert!(
+        (p.a - a).abs() < 1e-12 && (a - 1.008_299).abs() < 1e-5,
+        "{}",
+        p.a
+    );
     let b = (10.0f64 / 7.0).powi(2) / 3.0 + 1.0 / 3.0;
-    assert!((p.b - b).abs() < 1e-12 && (b - 1.013_605).abs() < 1e-5, "{}", p.b);
+    assert!(
+        (p.b - b).abs() < 1e-12 && (b - 1.013_605).abs() < 1e-5,
+        "{}",
+        p.b
+    );
     // C_p⁻ = −22.5 × 0.4/(π × 1.3 × 12 × 0.2) − 1.2 = −2.11819; C_p⁺ = 1.2;
-    // I = −A C_p⁻ + B C_p⁺ = 1.076677 + 1.216326 = 2.293003.
+    // I = −A C_p⁻ + B C_p⁺ = 2.135782 + 1.216327 = 3.352108.
     let cpm = -22.5 * 0.4 / (PI * 1.3 * 12.0 * 0.2) - 1.2;
-    assert!((p.cp_minus - cpm).abs() < 1e-12 && (cpm + 2.118_19).abs() < 1e-5);
+    assert!((p.cp_minus - cpm).abs() < 1e-12 && (cpm + 2.118_20).abs() < 1e-5);
     let i = -a * cpm + b * 1.2;
+    assert!((i - 3.352_108).abs() < 1e-5);
     // B_BKH = (4/3π) ρ r² ω φa d² f² I L.
     let bkh = 4.0 / (3.0 * PI) * 1025.0 * 144.0 * 0.5 * 0.2 * 49.0 * 1.69 * i * 40.0;
+    assert!((bkh / 6.955_62e7 - 1.0).abs() < 1e-5, "{bkh}");
     let got = roll_damping::bilge_keel_hull_pressure(&form, &keels, &water, w, phi);
     assert!((got / bkh - 1.0).abs() < 1e-12, "{got} against {bkh}");
     // The keels' position by the procedure when not given: R = 0 (square bilge), so r_b =
@@ -267,7 +294,11 @@ fn a_hull_from_dimensions_gets_ikeda_damping() {
     let tail = &roll[roll.len() * 3 / 4..];
     let swing = tail.iter().cloned().fold(f64::MIN, f64::max)
         - tail.iter().cloned().fold(f64::MAX, f64::min);
-    assert!(swing < 0.5 * out.max_roll_deg, "swing {swing}° of {}°", out.max_roll_deg);
+    assert!(
+        swing < 0.5 * out.max_roll_deg,
+        "swing {swing}° of {}°",
+        out.max_roll_deg
+    );
 
     // Given values win, each for itself.
     let given = run(&format!(r#"{base},"damping":{{"alpha_per_s":0.02}}}}"#));
@@ -299,9 +330,8 @@ fn the_hull_file_keeps_its_damping() {
 /// field alone still works; the two contradicting is refused.
 #[test]
 fn bilge_keel_area_has_one_source() {
-    let with = |extra: &str| {
-        Scenario::from_json(&format!(r#"{{"hull":"dtmb5415"{extra}}}"#)).unwrap()
-    };
+    let with =
+        |extra: &str| Scenario::from_json(&format!(r#"{{"hull":"dtmb5415"{extra}}}"#)).unwrap();
     let i = heelwave::resolve::resolve(
         &with(r#","bilge_keels":{"length_m":40,"breadth_m":0.5}"#),
         None,
