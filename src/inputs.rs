@@ -4,7 +4,8 @@
 //! `analysis`, `hydro_source`) reads these, never the scenario's serde schema.
 //! Depends on: `ship`, `hydro_source` (the [`Hydrodynamics`] choice), `hydrostatics` (the
 //! [`LeverSpec`]), `heeling_causes` (a moment from its cause), `criteria` (the officer's
-//! inputs), `waves`, `integrate` (the [`Options`]), serde (the [`MomentShape`] names), `error`.
+//! inputs), `waves`, `integrate` (the [`Options`]), `roll_damping` (the roll damping and its
+//! source), serde (the [`MomentShape`] names), `error`.
 
 use crate::criteria::OfficerInputs;
 use crate::heeling_causes::HeelingMoment;

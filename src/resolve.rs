@@ -11,7 +11,7 @@
 //! [`Scenario::damping_of`]) are written here too, so the schema module itself loads nothing.
 //! Depends on: `scenario` (reads it), `inputs` (what it gives), `hull` (with
 //! `hull::parametric` for a hull from dimensions), `heeling_causes` (a moment from its
-//! cause), `criteria` (the officer's inputs), `ship`, `pressure` (displacement at a draft), `waves`, `hydro_source`, `hydrostatics`, `integrate`, `error`.
+//! cause), `criteria` (the officer's inputs), `ship`, `pressure` (displacement at a draft), `waves`, `hydro_source`, `hydrostatics`, `integrate`, `roll_damping` (the damping's sources, Ikeda's estimate), `error`.
 
 use crate::heeling_causes::HeelingMoment;
 use crate::hull::{builtin_hull, builtin_names, load_hull_with, Hull};
