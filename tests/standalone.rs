@@ -9,8 +9,8 @@
 
 use heelwave::hull::MeshDensity;
 use heelwave::scenario::{
-    CauseKind, CriteriaSpec, Damping, HeelingCause, HeelingSpec, HullForm, HullSpec, Loading,
-    MomentShape, Scenario, Solver, Water, Wave,
+    BilgeKeels, CauseKind, CriteriaSpec, Damping, HeelingCause, HeelingSpec, HullForm, HullSpec,
+    Loading, MomentShape, Scenario, Solver, Water, Wave,
 };
 use heelwave::sea_state::{Component, SeaState, SpectrumName};
 use serde_json::Value;
@@ -478,6 +478,11 @@ fn every_field_given() -> Scenario {
             alpha_per_s: Some(0.0085),
             beta_per_rad: Some(0.1237),
         },
+        bilge_keels: Some(BilgeKeels {
+            length_m: 40.0,
+            breadth_m: 0.4,
+            distance_from_roll_axis_m: Some(8.0),
+        }),
         wave: Some(Wave {
             omega_rad_s: 0.6283,
             height_m: Some(3.0),
@@ -714,6 +719,7 @@ fn defaults() -> Value {
     let s = Scenario {
         wave: Some(Wave::default()),
         sea_state: Some(SeaState::default()),
+        bilge_keels: Some(BilgeKeels::default()),
         ..Scenario::default()
     };
     serde_json::to_value(s).unwrap()
