@@ -6,19 +6,24 @@
 //! "result" | "error"}`. A line that cannot be read or a case that fails gives an error line
 //! for that id and the batch goes on. The line format is `docs/interface.md`'s "Batch".
 //!
-//! The cases run on a rayon pool (all cores by default), at most [`BatchOptions::window`]
-//! at a time ahead of the oldest unfinished one, and the output is written in input order as
-//! soon as the next line is ready, so the output bytes do not depend on the number of
-//! threads or on timing. Cases with the same hull and loading share their set-up (statics,
-//! coefficient source, coefficients at each encounter frequency, the radiation-memory fit;
-//! `setup::SharedSetup`), and each file is read once per batch.
+//! Three parts run at once, so that a client that sends one line and waits gets its answer
+//! while its input stays open: a reader thread takes the input lines (a [`LineReader`] over
+//! standard input or a file, or the caller's lines) and expands them into cases; the cases
+//! run on a rayon pool (all cores by default, at most [`MAX_THREADS`]), at most
+//! [`BatchOptions::window`] at a time ahead of the oldest unwritten one; and the calling
+//! thread writes each output line as soon as it and every line before it are ready, so the
+//! output bytes do not depend on the number of threads or on timing. Cases with the same
+//! hull and loading share their set-up (statics, coefficient source, coefficients at each
+//! encounter frequency, the radiation-memory fit; `setup::SharedSetup`), and each file is
+//! read once per batch.
 //!
-//! This module holds no I/O: the caller gives the input lines and a sink for the output
-//! lines (the CLI reads standard input or a file and writes standard output).
-//! Depends on: `api` (the commands), `requests` (the options), `scenario`, `setup`, `error`,
-//! serde_json, rayon.
+//! This module opens no files: the caller gives the input (lines, or a reader for
+//! [`LineReader`]) and a sink for the output lines.
+//! Depends on: `api` (the commands), `requests` (the options), `scenario`, `setup`, `input`
+//! (the size cap), `error`, serde_json, rayon.
 
 use crate::api;
+use crate::input::SizeCap;
 use crate::requests::{GzRequest, OmegaRange, SimulateOptions, SweepRequest, GZ_LIMITS};
 use crate::scenario::Scenario;
 use crate::setup::SharedSetup;
@@ -26,6 +31,7 @@ use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use std::collections::{BTreeMap, HashMap};
+use std::sync::{mpsc, Arc, Condvar, Mutex};
 
 /// The commands a batch line may name (those of `docs/interface.md` that take a scenario).
 pub const COMMANDS: [&str; 13] = [
@@ -46,6 +52,34 @@ pub const COMMANDS: [&str; 13] = [
 
 /// Most cases one grid line may expand into.
 pub const MAX_GRID_CASES: u64 = 10_000_000;
+
+/// Most segments of a grid field's dotted path (`scenario.loading.kg_m` has 3). The deepest
+/// fields of a case are 4 segments down (`scenario.heeling.cause.outreach_m`), and a
+/// case's scenario is read back by serde_json, which refuses nesting deeper than 128; a
+/// deeper path could only fail, and one thousands of segments deep would overflow the stack
+/// while the case is written out.
+pub const MAX_GRID_PATH_SEGMENTS: usize = 32;
+
+/// Most worker threads a batch may ask for (`--threads`, the Python package's `threads`, or
+/// `RAYON_NUM_THREADS` when the batch asks for the default). The cases are computing work, so
+/// threads beyond the cores only add memory (a stack each) and start-up time: 256 is more
+/// than the cores of any machine the batch is meant for, and each thread costs its stack
+/// before any case runs (100 000 threads took a minute to start and printed nothing).
+pub const MAX_THREADS: usize = 256;
+
+/// Most bytes of one input line (without its line break), the limit `docs/interface.md`
+/// states. A line is a case, or a grid with its values: a scenario is under 1 kB, so a line
+/// this long is a grid of a million values or a mistake, and holding one costs at most
+/// 16 MiB (and the parsed JSON) at a time.
+pub const LINE_CAP: SizeCap = SizeCap {
+    bytes: 16 << 20,
+    why: "a case is under 1 kB of JSON; 16 MiB holds a grid of a million values",
+};
+
+/// After a line longer than [`LINE_CAP`], most further bytes read looking for its end before
+/// the input is taken as not JSON Lines at all (a binary file, `/dev/zero`) and the batch
+/// stops: 16 times the cap.
+pub const SKIP_CAP: u64 = 16 * (16 << 20);
 
 /// Reads the bytes of a file a scenario names, from any thread.
 pub type SyncReader<'a> = Option<&'a (dyn Fn(&str) -> Result<Vec<u8>> + Sync)>;
@@ -347,6 +381,13 @@ fn check_grid(grid: &[Axis]) -> std::result::Result<u64, String> {
                 crate::error::user_text(&a.field)
             ));
         }
+        let depth = a.field.split('.').count();
+        if depth > MAX_GRID_PATH_SEGMENTS {
+            return Err(format!(
+                "grid field `{}` is {depth} fields deep: at most {MAX_GRID_PATH_SEGMENTS} (the deepest field of a case, scenario.heeling.cause.outreach_m, is 4)",
+                crate::error::user_text(&a.field)
+            ));
+        }
         if a.values.is_empty() {
             return Err(format!(
                 "grid field `{}` has no values",
@@ -563,12 +604,173 @@ fn check_unique(case: &mut Case, seen: &mut HashMap<String, usize>) {
     }
 }
 
+/// Refuse a number of worker threads above [`MAX_THREADS`], naming `option` (`--threads`,
+/// `threads`); 0 (the default: one per core) is checked as `RAYON_NUM_THREADS` sets it.
+pub fn check_threads(threads: usize, option: &str) -> Result<()> {
+    let why = format!(
+        "at most {MAX_THREADS} worker threads (0: one per core); threads beyond the cores only add memory and start-up time"
+    );
+    if threads > MAX_THREADS {
+        return Err(Error::option(option, threads, why));
+    }
+    if threads == 0 {
+        if let Ok(text) = std::env::var("RAYON_NUM_THREADS") {
+            if text.trim().parse::<u128>().is_ok_and(|n| n > MAX_THREADS as u128) {
+                return Err(Error::option(
+                    &format!("RAYON_NUM_THREADS (the default of {option})"),
+                    text,
+                    why,
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The lines of a JSON Lines input read from `reader`, for [`run`]: each line at most
+/// [`LINE_CAP`] bytes, without its line break (`\n` or `\r\n`). A line that is not UTF-8, or
+/// longer than the cap, is given as an error (for its error line) as soon as it is found, so
+/// an endless line is refused once the cap is passed, not when it ends; the reader then skips
+/// to the end of that line, at most [`SKIP_CAP`] bytes. An input that cannot be read (a
+/// directory, a read error) or that has no line break in that many bytes (not JSON Lines:
+/// `/dev/zero`, a binary file) ends the lines, and [`LineReader::failure`] says why: the
+/// batch has then not read its whole input, and the command line exits non-zero.
+pub struct LineReader<R> {
+    reader: R,
+    name: String,
+    line: usize,
+    skipping: bool,
+    failure: Arc<Mutex<Option<Error>>>,
+}
+
+impl<R: std::io::BufRead> LineReader<R> {
+    /// Lines of `reader`; `name` names the input in messages (a path, "standard input").
+    pub fn new(reader: R, name: &str) -> Self {
+        LineReader {
+            reader,
+            name: crate::error::user_text(name),
+            line: 0,
+            skipping: false,
+            failure: Arc::new(Mutex::new(None)),
+        }
+    }
+
+    /// Where the reason the input ended early is kept (`None` while it is read, and after
+    /// an end that is its true end); read it after the batch.
+    pub fn failure(&self) -> Arc<Mutex<Option<Error>>> {
+        Arc::clone(&self.failure)
+    }
+
+    fn fail(&mut self, e: Error) -> Option<Result<String>> {
+        if let Ok(mut f) = self.failure.lock() {
+            *f = Some(e);
+        }
+        None
+    }
+
+    /// Skip the rest of an overlong line; false (with the failure set) if it does not end
+    /// within [`SKIP_CAP`] bytes or cannot be read.
+    fn skip_rest(&mut self) -> bool {
+        let mut skipped = 0u64;
+        loop {
+            let (found, used) = match self.reader.fill_buf() {
+                Ok([]) => return true,
+                Ok(buf) => match buf.iter().position(|&b| b == b'\n') {
+                    Some(i) => (true, i + 1),
+                    None => (false, buf.len()),
+                },
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                Err(e) => {
+                    self.fail(Error::Io(format!(
+                        "cannot read {} in line {}: {e}",
+                        self.name, self.line
+                    )));
+                    return false;
+                }
+            };
+            self.reader.consume(used);
+            if found {
+                return true;
+            }
+            skipped += used as u64;
+            if skipped > SKIP_CAP {
+                self.fail(Error::Io(format!(
+                    "{}: line {} goes on for more than {} bytes without a line break: this is not JSON Lines (a binary file or a device?); the batch stops there",
+                    self.name,
+                    self.line,
+                    LINE_CAP.bytes + SKIP_CAP
+                )));
+                return false;
+            }
+        }
+    }
+}
+
+impl<R: std::io::BufRead> Iterator for LineReader<R> {
+    type Item = Result<String>;
+
+    fn next(&mut self) -> Option<Result<String>> {
+        use std::io::{BufRead, Read};
+        if self.failure.lock().map_or(true, |f| f.is_some()) {
+            return None;
+        }
+        if std::mem::take(&mut self.skipping) && !self.skip_rest() {
+            return None;
+        }
+        let mut buf = Vec::new();
+        let read = loop {
+            match (&mut self.reader)
+                .take(LINE_CAP.bytes + 2 - buf.len() as u64)
+                .read_until(b'\n', &mut buf)
+            {
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                other => break other,
+            }
+        };
+        match read {
+            Err(e) => {
+                let after = match self.line {
+                    0 => String::new(),
+                    n => format!(" after line {n}"),
+                };
+                self.fail(Error::Io(format!("cannot read {}{after}: {e}", self.name)))
+            }
+            Ok(0) if buf.is_empty() => None,
+            Ok(_) => {
+                self.line += 1;
+                let ended = buf.last() == Some(&b'\n');
+                if ended {
+                    buf.pop();
+                }
+                if buf.last() == Some(&b'\r') {
+                    buf.pop();
+                }
+                if buf.len() as u64 > LINE_CAP.bytes {
+                    self.skipping = !ended;
+                    return Some(Err(Error::Io(format!(
+                        "the line is longer than the limit of {} bytes (16 MiB: {}); it is skipped",
+                        LINE_CAP.bytes, LINE_CAP.why
+                    ))));
+                }
+                Some(String::from_utf8(buf).map_err(|e| {
+                    Error::Io(format!(
+                        "not UTF-8 text (invalid byte at offset {})",
+                        e.utf8_error().valid_up_to()
+                    ))
+                }))
+            }
+        }
+    }
+}
+
 /// Run a batch: every input line (`Err`: a line that could not be read, which becomes an
 /// error line) expanded into cases, each case run on the pool, and `emit` called with each
-/// output line (without its newline) in input order. Blank lines are skipped. Stops early only
-/// if `emit` fails (its error is returned, e.g. a closed output).
+/// output line (without its newline) in input order, as soon as it and the lines before it
+/// are ready (the lines are read on a thread of their own, so a line's answer does not wait
+/// for the next line). Blank lines are skipped. Stops early only if `emit` fails (its error
+/// is returned, e.g. a closed output) or the reader thread fails.
 pub fn run(
-    lines: impl Iterator<Item = Result<String>>,
+    lines: impl Iterator<Item = Result<String>> + Send + 'static,
     options: &BatchOptions,
     read: SyncReader,
     emit: &mut dyn FnMut(&str) -> Result<()>,
@@ -576,136 +778,218 @@ pub fn run(
     run_with(lines, options, read, &SharedSetup::new(), emit)
 }
 
+/// What the reader thread and the workers tell the writer.
+enum Msg {
+    /// A case to run, in input order.
+    Case(Box<Case>),
+    /// The output line of case `k` and whether it ran.
+    Done(usize, (String, bool)),
+    /// Every case has been read.
+    End,
+    /// The reader thread failed (a panic: a bug), with why.
+    ReaderFailed(String),
+}
+
+/// The window of cases in flight: the reader takes a place before it hands a case over, the
+/// writer gives it back when the case's line is written.
+struct Window {
+    state: Mutex<(usize, bool)>,
+    freed: Condvar,
+    size: usize,
+}
+
+impl Window {
+    /// Wait for a place; false once the batch has stopped.
+    fn take(&self) -> bool {
+        let Ok(mut st) = self.state.lock() else {
+            return false;
+        };
+        while st.0 >= self.size && !st.1 {
+            st = match self.freed.wait(st) {
+                Ok(st) => st,
+                Err(_) => return false,
+            };
+        }
+        if st.1 {
+            return false;
+        }
+        st.0 += 1;
+        true
+    }
+
+    fn give_back(&self) {
+        if let Ok(mut st) = self.state.lock() {
+            st.0 = st.0.saturating_sub(1);
+        }
+        self.freed.notify_one();
+    }
+
+    fn stop(&self) {
+        if let Ok(mut st) = self.state.lock() {
+            st.1 = true;
+        }
+        self.freed.notify_all();
+    }
+}
+
+/// The reader thread: the cases of every line, each handed over once the window has room.
+fn read_cases(
+    lines: impl Iterator<Item = Result<String>>,
+    window: &Window,
+    tx: &mpsc::Sender<Msg>,
+) {
+    let mut seen = HashMap::new();
+    for (i, l) in lines.enumerate() {
+        let cases: Box<dyn Iterator<Item = Case> + Send> = match l {
+            Ok(text) if text.trim().is_empty() => continue,
+            Ok(text) => cases_of_line(i + 1, &text),
+            Err(e) => Box::new(std::iter::once(Case {
+                id: Value::Null,
+                line: i + 1,
+                set: None,
+                command: String::new(),
+                body: Err(format!("line {}: {e}", i + 1)),
+            })),
+        };
+        for mut case in cases {
+            if !window.take() {
+                return;
+            }
+            check_unique(&mut case, &mut seen);
+            if tx.send(Msg::Case(Box::new(case))).is_err() {
+                return;
+            }
+        }
+    }
+    let _ = tx.send(Msg::End);
+}
+
 /// [`run`] with the set-up shared through `setup`, which may outlive the batch (a Python
 /// session, a Dask worker's process), when `options.share_setup`.
 pub fn run_with(
-    lines: impl Iterator<Item = Result<String>>,
+    lines: impl Iterator<Item = Result<String>> + Send + 'static,
     options: &BatchOptions,
     read: SyncReader,
     setup: &SharedSetup,
     emit: &mut dyn FnMut(&str) -> Result<()>,
 ) -> Result<Summary> {
+    check_threads(options.threads, "threads")?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads)
         .build()
         .map_err(|e| Error::Io(format!("cannot start the worker threads: {e}")))?;
-    let window = if options.window > 0 {
+    let size = if options.window > 0 {
         options.window
     } else {
         16 * pool.current_num_threads()
     };
+    let window = Arc::new(Window {
+        state: Mutex::new((0, false)),
+        freed: Condvar::new(),
+        size,
+    });
     let shared = options.share_setup.then_some(setup);
-    let (tx, rx) = std::sync::mpsc::channel::<(usize, (String, bool))>();
+    let (tx, rx) = mpsc::channel::<Msg>();
+    // The reader is not joined: if the batch stops early (a closed output) it may be
+    // waiting on an input that stays open; it ends at its next line or with the process.
+    {
+        let (tx, window) = (tx.clone(), Arc::clone(&window));
+        std::thread::Builder::new()
+            .name("heelwave-batch-reader".into())
+            .spawn(move || {
+                let reading = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    read_cases(lines, &window, &tx)
+                }));
+                if reading.is_err() {
+                    let _ = tx.send(Msg::ReaderFailed(
+                        "internal error: reading the input panicked (please report it with the input)"
+                            .into(),
+                    ));
+                }
+            })
+            .map_err(|e| Error::Io(format!("cannot start the reader thread: {e}")))?;
+    }
+    let stopped = std::sync::atomic::AtomicBool::new(false);
     let mut summary = Summary::default();
     let mut pending: BTreeMap<usize, (String, bool)> = BTreeMap::new();
     let mut next_out = 0usize;
     let mut submitted = 0usize;
-    let mut seen = HashMap::new();
+    let mut total = None;
     let mut failure = None;
-    // Write every finished line that is next in order.
-    let mut flush = |pending: &mut BTreeMap<usize, (String, bool)>,
-                     next_out: &mut usize,
-                     summary: &mut Summary|
-     -> Result<()> {
-        while let Some((text, ok)) = pending.remove(next_out) {
-            *next_out += 1;
-            summary.cases += 1;
-            if ok {
-                summary.ok += 1;
-            } else {
-                summary.errors += 1;
-            }
-            emit(&text)?;
-        }
-        Ok(())
-    };
     pool.in_place_scope(|scope| {
-        let mut cases =
-            lines
-                .enumerate()
-                .flat_map(|(i, l)| -> Box<dyn Iterator<Item = Case> + Send> {
-                    match l {
-                        Ok(text) if text.trim().is_empty() => Box::new(std::iter::empty()),
-                        Ok(text) => cases_of_line(i + 1, &text),
-                        Err(e) => Box::new(std::iter::once(Case {
-                            id: Value::Null,
-                            line: i + 1,
-                            set: None,
-                            command: String::new(),
-                            body: Err(format!("line {}: {e}", i + 1)),
-                        })),
-                    }
-                });
-        loop {
-            while submitted - next_out >= window && failure.is_none() {
-                match rx.recv() {
-                    Ok((k, text)) => {
-                        pending.insert(k, text);
-                        if let Err(e) = flush(&mut pending, &mut next_out, &mut summary) {
+        while total != Some(next_out) {
+            let Ok(msg) = rx.recv() else { break };
+            match msg {
+                Msg::Case(case) => {
+                    let (k, tx, stopped) = (submitted, tx.clone(), &stopped);
+                    submitted += 1;
+                    scope.spawn(move |_| {
+                        if stopped.load(std::sync::atomic::Ordering::Relaxed) {
+                            return;
+                        }
+                        let text = run_guarded(&case, read, shared);
+                        let _ = tx.send(Msg::Done(k, text));
+                    });
+                }
+                Msg::Done(k, text) => {
+                    pending.insert(k, text);
+                    // Write every finished line that is next in order.
+                    while let Some((text, ok)) = pending.remove(&next_out) {
+                        next_out += 1;
+                        window.give_back();
+                        summary.cases += 1;
+                        if ok {
+                            summary.ok += 1;
+                        } else {
+                            summary.errors += 1;
+                        }
+                        if let Err(e) = emit(&text) {
                             failure = Some(e);
+                            break;
                         }
                     }
-                    Err(_) => break,
+                    if failure.is_some() {
+                        break;
+                    }
                 }
-            }
-            // Write what is ready before waiting for more input (a slow producer on a pipe).
-            while let Ok((k, text)) = rx.try_recv() {
-                pending.insert(k, text);
-                if let Err(e) = flush(&mut pending, &mut next_out, &mut summary) {
-                    failure = Some(e);
+                Msg::End => total = Some(submitted),
+                Msg::ReaderFailed(why) => {
+                    failure = Some(Error::Io(why));
                     break;
                 }
             }
-            if failure.is_some() {
-                break;
-            }
-            let Some(mut case) = cases.next() else { break };
-            check_unique(&mut case, &mut seen);
-            let (k, tx) = (submitted, tx.clone());
-            submitted += 1;
-            scope.spawn(move |_| {
-                let reader = |p: &str| match (shared, read) {
-                    (Some(s), Some(r)) => s.read_file(p, r),
-                    (None, Some(r)) => r(p),
-                    (_, None) => Err(Error::Io(format!(
-                        "cannot read {}: this batch reads no files",
-                        crate::error::user_text(p)
-                    ))),
-                };
-                let hull_reader: &dyn Fn(&str) -> Result<Vec<u8>> = &reader;
-                let text = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    run_case(&case, read.map(|_| hull_reader), shared)
-                }))
-                .unwrap_or_else(|_| {
-                    let failed = Case {
-                        body: Err(
-                            "internal error: the case panicked (please report it with this line)"
-                                .into(),
-                        ),
-                        ..case.clone()
-                    };
-                    run_case(&failed, None, None)
-                });
-                let _ = tx.send((k, text));
-            });
         }
-        drop(tx);
-        while next_out < submitted && failure.is_none() {
-            match rx.recv() {
-                Ok((k, text)) => {
-                    pending.insert(k, text);
-                    if let Err(e) = flush(&mut pending, &mut next_out, &mut summary) {
-                        failure = Some(e);
-                    }
-                }
-                Err(_) => break,
-            }
-        }
+        stopped.store(true, std::sync::atomic::Ordering::Relaxed);
+        window.stop();
     });
     match failure {
         Some(e) => Err(e),
         None => Ok(summary),
     }
+}
+
+/// [`run_case`] on a worker, with the reader of the batch's files (shared or not), a panic
+/// turned into the case's error line.
+fn run_guarded(case: &Case, read: SyncReader, shared: Option<&SharedSetup>) -> (String, bool) {
+    let reader = |p: &str| match (shared, read) {
+        (Some(s), Some(r)) => s.read_file(p, r),
+        (None, Some(r)) => r(p),
+        (_, None) => Err(Error::Io(format!(
+            "cannot read {}: this batch reads no files",
+            crate::error::user_text(p)
+        ))),
+    };
+    let hull_reader: &dyn Fn(&str) -> Result<Vec<u8>> = &reader;
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        run_case(case, read.map(|_| hull_reader), shared)
+    }))
+    .unwrap_or_else(|_| {
+        let failed = Case {
+            body: Err("internal error: the case panicked (please report it with this line)".into()),
+            ..case.clone()
+        };
+        run_case(&failed, None, None)
+    })
 }
 
 #[cfg(test)]

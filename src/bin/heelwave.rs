@@ -173,7 +173,7 @@ mod cli {
         Batch {
             /// JSON Lines file; `-` or omitted for standard input.
             input: Option<String>,
-            /// Worker threads (0: every core, or RAYON_NUM_THREADS).
+            /// Worker threads (0: every core, or RAYON_NUM_THREADS), at most 256.
             #[arg(long, default_value_t = heelwave::batch::BatchOptions::default().threads)]
             threads: usize,
             /// Compute each case's set-up (statics, coefficients) afresh instead of sharing it
@@ -581,75 +581,14 @@ mod cli {
         done.map(|()| ExitCode::SUCCESS)
     }
 
-    /// The lines of a JSON Lines input, each at most `cap` bytes (a longer one is skipped to
-    /// its end and given as an error, as is one that is not UTF-8); stops at the end of the
-    /// input or at a read error (given as a last error line).
-    struct Lines<R> {
-        reader: R,
-        cap: heelwave::input::SizeCap,
-        name: String,
-        done: bool,
-    }
-
-    impl<R: std::io::BufRead> Iterator for Lines<R> {
-        type Item = Result<String>;
-        fn next(&mut self) -> Option<Result<String>> {
-            use std::io::{BufRead, Read};
-            if self.done {
-                return None;
-            }
-            let mut buf = Vec::new();
-            let read = (&mut self.reader)
-                .take(self.cap.bytes + 1)
-                .read_until(b'\n', &mut buf);
-            match read {
-                Err(e) => {
-                    self.done = true;
-                    Some(Err(Error::Io(format!("cannot read {}: {e}", self.name))))
-                }
-                Ok(0) => None,
-                Ok(_) if buf.len() as u64 > self.cap.bytes && buf.last() != Some(&b'\n') => {
-                    // Skip the rest of the long line.
-                    let mut rest = Vec::new();
-                    loop {
-                        rest.clear();
-                        match (&mut self.reader)
-                            .take(1 << 20)
-                            .read_until(b'\n', &mut rest)
-                        {
-                            Ok(0) => break,
-                            Ok(_) if rest.last() == Some(&b'\n') => break,
-                            Ok(_) => continue,
-                            Err(_) => {
-                                self.done = true;
-                                break;
-                            }
-                        }
-                    }
-                    Some(Err(Error::Io(format!(
-                        "the line is longer than the cap of {} bytes ({})",
-                        self.cap.bytes, self.cap.why
-                    ))))
-                }
-                Ok(_) => {
-                    while matches!(buf.last(), Some(b'\n' | b'\r')) {
-                        buf.pop();
-                    }
-                    Some(String::from_utf8(buf).map_err(|e| {
-                        Error::Io(format!(
-                            "not UTF-8 text (invalid byte at offset {})",
-                            e.utf8_error().valid_up_to()
-                        ))
-                    }))
-                }
-            }
-        }
-    }
-
     /// `heelwave batch`: the cases of `input` (a file, or standard input) on every core, their
-    /// lines on standard output as they are ready, a summary on standard error.
+    /// lines on standard output as they are ready, a summary on standard error. Exits
+    /// non-zero when the input cannot be read to its end (a directory, a read error, an
+    /// input that is not JSON Lines), after writing the lines of the cases read before.
     fn batch(input: Option<&str>, threads: usize, share_setup: bool) -> Result<()> {
         use std::io::Write;
+        use heelwave::batch::LineReader;
+        heelwave::batch::check_threads(threads, "--threads")?;
         let start = std::time::Instant::now();
         let options = heelwave::batch::BatchOptions {
             threads,
@@ -669,31 +608,33 @@ mod cli {
                 Err(e) => Err(Error::Io(format!("cannot write output: {e}"))),
             }
         };
-        let cap = heelwave::input::SCENARIO_CAP;
-        let summary = match input {
+        let (summary, failure) = match input {
             None | Some("-") => {
-                let lines = Lines {
-                    reader: std::io::stdin().lock(),
-                    cap,
-                    name: "standard input".into(),
-                    done: false,
-                };
-                heelwave::batch::run(lines, &options, Some(reader), &mut emit)
+                let lines = LineReader::new(
+                    std::io::BufReader::new(std::io::stdin()),
+                    "standard input",
+                );
+                let failure = lines.failure();
+                let summary = heelwave::batch::run(lines, &options, Some(reader), &mut emit);
+                (summary, failure)
             }
             Some(path) => {
-                let file = std::fs::File::open(path).map_err(|e| {
+                let cannot = |why: String| {
                     Error::Io(format!(
-                        "cannot read {}: {e}",
+                        "cannot read {}: {why}",
                         heelwave::error::user_text(path)
                     ))
-                })?;
-                let lines = Lines {
-                    reader: std::io::BufReader::new(file),
-                    cap,
-                    name: heelwave::error::user_text(path),
-                    done: false,
                 };
-                heelwave::batch::run(lines, &options, Some(reader), &mut emit)
+                if std::fs::metadata(path).is_ok_and(|m| m.is_dir()) {
+                    return Err(cannot(
+                        "it is a folder; give a JSON Lines file, or `-` for standard input".into(),
+                    ));
+                }
+                let file = std::fs::File::open(path).map_err(|e| cannot(e.to_string()))?;
+                let lines = LineReader::new(std::io::BufReader::new(file), path);
+                let failure = lines.failure();
+                let summary = heelwave::batch::run(lines, &options, Some(reader), &mut emit);
+                (summary, failure)
             }
         };
         let summary = match summary {
@@ -707,7 +648,11 @@ mod cli {
             summary.errors,
             start.elapsed().as_secs_f64()
         );
-        Ok(())
+        let failed = failure.lock().ok().and_then(|mut f| f.take());
+        match failed {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
     }
 
     /// `heelwave make-hulls`: write the shipped hull files from the sections CSV in `data`.
