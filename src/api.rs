@@ -96,12 +96,29 @@ pub fn heeling_in(
         None => hydrostatics::stability(&inputs.ship)?,
     };
     let m = simulation::moment_of(&inputs, &st)?;
+    // A null angle is said, with why (it was null without a word).
+    let mut notes = Vec::new();
+    let largest_gz = st.spline.gz.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let max_heel = st.spline.max_heel().to_degrees();
+    if m.heeling.static_angle_deg.is_none() {
+        notes.push(format!(
+            "static_angle_deg is null: GZ (at most {} m) does not reach the heeling lever ({} m at upright) at any heel up to {max_heel:.0}°: no heel balances the moment, and the ship capsizes under it",
+            crate::error::shown_number(largest_gz),
+            crate::error::shown_number(m.heeling.lever_m)
+        ));
+    }
+    if m.heeling.dynamic_angle_deg.is_none() {
+        notes.push(format!(
+            "dynamic_angle_deg is null: the righting energy does not reach the work of the heeling lever at any heel up to {max_heel:.0}°: the ship capsizes under the sudden moment in still water"
+        ));
+    }
     Ok(HeelingOut {
         lever_curve: crate::outputs::LeverCurveOut::of(|phi| m.lever_at(phi)),
         heeling: m.heeling,
         gm_m: st.gm,
         vanishing_angle_deg: st.vanishing.map(f64::to_degrees),
         moment_cause: m.words,
+        notes,
     })
 }
 

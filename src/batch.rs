@@ -181,13 +181,35 @@ struct OutLine<'a> {
 /// The options object of a command merged over its defaults, read into its request type
 /// (unknown option names are refused; errors name `options`).
 fn options_of<T: Serialize + for<'de> Deserialize<'de>>(defaults: T, given: &Value) -> Result<T> {
-    let mut merged = serde_json::to_value(defaults).map_err(|e| Error::Io(e.to_string()))?;
+    let base = serde_json::to_value(defaults).map_err(|e| Error::Io(e.to_string()))?;
+    let mut merged = base.clone();
     if let (Value::Object(m), Value::Object(g)) = (&mut merged, given) {
         for (k, v) in g {
             m.insert(k.clone(), v.clone());
         }
     }
-    serde_json::from_value(merged).map_err(|e| Error::option("options", given, e.to_string()))
+    serde_json::from_value(merged).map_err(|e| {
+        // Name the option that failed (serde's error has no path): the first given field
+        // that fails alone over the defaults, and the Rust type said in words.
+        let culprit = given.as_object().and_then(|g| {
+            g.iter().find(|(k, v)| {
+                let mut one = base.clone();
+                if let Value::Object(m) = &mut one {
+                    m.insert((*k).clone(), (*v).clone());
+                }
+                serde_json::from_value::<T>(one).is_err()
+            })
+        });
+        let why = crate::error::quoted_user_text(&crate::error::serde_words(&e.to_string()));
+        match culprit {
+            Some((k, v)) => Error::option(
+                &format!("options ({})", crate::error::user_text(k)),
+                v,
+                why,
+            ),
+            None => Error::option("options", given, why),
+        }
+    })
 }
 
 /// Refuse options for a command that takes none.

@@ -92,7 +92,7 @@ impl Error {
     /// quoted part (serde quotes the user's field names and values in backticks) cleaned and
     /// cut by [`user_text`], the rest cleaned of control characters.
     pub fn scenario(message: &str) -> Self {
-        Error::Scenario(quoted_user_text(message))
+        Error::Scenario(quoted_user_text(&serde_words(message)))
     }
 
     /// Shorthand for [`Error::InvalidOption`].
@@ -187,6 +187,55 @@ pub fn quoted_user_text(message: &str) -> String {
     out
 }
 
+/// A serde message with the Rust type it expected said in words: `expected usize` is
+/// `expected a whole number (0 or more)`, `expected f64` `expected a number`, so a message
+/// names what the user may write, not a type of the code.
+pub fn serde_words(message: &str) -> String {
+    const WORDS: [(&str, &str); 12] = [
+        ("usize", "a whole number (0 or more)"),
+        ("u64", "a whole number (0 or more)"),
+        ("u32", "a whole number from 0 to 4294967295"),
+        ("u16", "a whole number from 0 to 65535"),
+        ("u8", "a whole number from 0 to 255"),
+        ("isize", "a whole number"),
+        ("i64", "a whole number"),
+        ("i32", "a whole number from -2147483648 to 2147483647"),
+        ("i16", "a whole number from -32768 to 32767"),
+        ("i8", "a whole number from -128 to 127"),
+        ("f64", "a number"),
+        ("f32", "a number"),
+    ];
+    let mut out = message.to_string();
+    for (rust, words) in WORDS {
+        let from = format!("expected {rust}");
+        let mut at = 0;
+        while let Some(i) = out[at..].find(&from).map(|i| i + at) {
+            let end = i + from.len();
+            if out[end..].starts_with(|c: char| c.is_alphanumeric() || c == '_') {
+                at = end;
+                continue;
+            }
+            let to = format!("expected {words}");
+            out.replace_range(i..end, &to);
+            at = i + to.len();
+        }
+    }
+    out
+}
+
+/// A number in words of an output (a cause, a hull's name): its shortest round-trip digits,
+/// as Rust's `{}` gives them between 10⁻⁵ and 10¹⁶ (so ordinary numbers read as before:
+/// `0.45`, `142`), in exponent form outside (`1e-320`, not a 330-digit decimal: `{}` never
+/// uses an exponent). NaN and infinities by name.
+pub fn round_trip(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// A number for a message: up to 6 significant digits, in exponent form outside
 /// 10⁻³…10⁶ (so 1e300 prints as `1e300`, not as 301 digits); NaN and infinities by name.
 pub fn shown_number(x: f64) -> String {
@@ -214,6 +263,38 @@ pub fn shown_number(x: f64) -> String {
             s.trim_end_matches('0').trim_end_matches('.').to_string()
         } else {
             s
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rust_types_are_said_in_words() {
+        assert_eq!(
+            serde_words("invalid value: integer `-1`, expected usize at line 1"),
+            "invalid value: integer `-1`, expected a whole number (0 or more) at line 1"
+        );
+        assert_eq!(
+            serde_words("invalid type: string \"a\", expected f64"),
+            "invalid type: string \"a\", expected a number"
+        );
+        // Not a type name: left alone.
+        assert_eq!(serde_words("expected u8x"), "expected u8x");
+    }
+
+    #[test]
+    fn numbers_in_words_are_short_and_round_trip() {
+        assert_eq!(round_trip(1e-320), "1e-320");
+        assert_eq!(round_trip(1e300), "1e300");
+        assert_eq!(round_trip(0.45), "0.45");
+        assert_eq!(round_trip(142.0), "142");
+        assert_eq!(round_trip(0.0), "0");
+        assert_eq!(round_trip(-2.5e-7), "-2.5e-7");
+        for x in [1e-320, 5e-324, 1.7976931348623157e308, 0.1 + 0.2, -3.0e-6] {
+            assert_eq!(round_trip(x).parse::<f64>().unwrap(), x);
         }
     }
 }

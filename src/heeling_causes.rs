@@ -13,6 +13,7 @@
 //! same at constant displacement.
 //! Depends on: `criteria::curve` (the GZ curve), `criteria::is_code` (wind lever), `error`.
 
+use crate::error::round_trip;
 use crate::criteria::curve::RightingCurve;
 use crate::criteria::is_code::{steady_wind_lever, GUST_FACTOR};
 use crate::{Error, Result};
@@ -297,8 +298,9 @@ impl HeelingMoment {
         let lw1 = steady_wind_lever(area_m2, z, weight_n);
         Ok(HeelingMoment {
             cause: format!(
-                "wind of the weather criterion: steady lw1 = {lw1:.4} m, gust lw2 = {:.4} m from t = {gust_onset_s} s",
-                GUST_FACTOR * lw1
+                "wind of the weather criterion: steady lw1 = {lw1:.4} m, gust lw2 = {:.4} m from t = {} s",
+                GUST_FACTOR * lw1,
+                round_trip(gust_onset_s)
             ),
             lever: LeverCurve::constant(lw1),
             kg_rise_m: 0.0,
@@ -317,7 +319,11 @@ impl HeelingMoment {
         positive("loading.displacement_t", displacement_t)?;
         let a = weight_t * transverse_m / displacement_t;
         Ok(Self::step(
-            format!("{weight_t} t moved {transverse_m} m across: {a:.4} m·cos φ"),
+            format!(
+                "{} t moved {} m across: {a:.4} m·cos φ",
+                round_trip(weight_t),
+                round_trip(transverse_m)
+            ),
             0.0,
             a,
             0.0,
@@ -377,7 +383,10 @@ impl HeelingMoment {
             transverse_m,
             displacement_t,
         )?;
-        m.cause = format!("{persons} passengers crowding {transverse_m} m to one side");
+        m.cause = format!(
+            "{persons} passengers crowding {} m to one side",
+            round_trip(transverse_m)
+        );
         Ok(m)
     }
 
@@ -397,7 +406,11 @@ impl HeelingMoment {
         finite("turn.resistance_height_m", resistance_height_m)?;
         let a = speed_m_s * speed_m_s / (g * radius_m) * (kg_m - resistance_height_m);
         Ok(Self::step(
-            format!("turn at {speed_m_s} m/s on a {radius_m} m radius: {a:.4} m·cos φ"),
+            format!(
+                "turn at {} m/s on a {} m radius: {a:.4} m·cos φ",
+                round_trip(speed_m_s),
+                round_trip(radius_m)
+            ),
             0.0,
             a,
             0.0,

@@ -158,7 +158,7 @@ fn why_no_equilibrium(ship: &Ship, z0: f64) -> String {
     let pct = crate::error::shown_number(100.0 * fraction);
     if fraction < 10.0 * LIGHTEST_FRACTION {
         format!(
-            "the displacement ({} t) is only {pct} % of the hull's volume (draft {} m): too light to float on this mesh; loading.displacement_t is in tonnes",
+            "the displacement ({} t) is only {pct} % of the hull's volume (draft {} m): too light to float on this mesh: give a larger loading.displacement_t (t) or loading.draft_m (m)",
             crate::error::shown_number(ship.mass / 1000.0),
             crate::error::shown_number(draft)
         )
@@ -827,6 +827,14 @@ pub fn heeling(ship: &Ship, st: &Stability, spec: LeverSpec) -> Result<Heeling> 
     let signed = |a: Option<f64>| a.map(|a| side * a.to_degrees());
     let (static_angle, dynamic_angle) = if lever == 0.0 {
         (Some(0.0), Some(0.0))
+    } else if st.gm > 0.0 && lever.abs() / st.gm < 1e-12 * st.spline.heel[1] {
+        // A lever so small that its angles lie below the root search's first point and
+        // resolution (a lever of 1e-320 m gave a static angle of 8e-32° by bisection, and
+        // no dynamic angle: e(φ)/φ − l is 0/0 there). GZ = GM φ to O(φ³) near upright,
+        // so GM φ = l and GM φ²/2 = l φ: φ_s = l/GM and φ_d = 2 l/GM, exact to a relative
+        // 1e-24 at these angles.
+        let s = lever.abs() / st.gm;
+        (Some(s), Some(2.0 * s))
     } else {
         (
             st.spline.static_angle(lever.abs()),

@@ -45,6 +45,10 @@ pub struct HeelingOut {
     pub moment_cause: String,
     /// The heeling lever against heel, as the statics and the time domain take it.
     pub lever_curve: LeverCurveOut,
+    /// Why an angle is null (no heel where GZ reaches the lever, or the righting energy its
+    /// work); absent when there is nothing to say.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 /// The heeling lever against heel: constant for a lever or moment as given, l cos φ for a

@@ -491,28 +491,50 @@ impl Scenario {
     /// file's, or the displacement at 40 % of the hull's height; less than the hull can float.
     fn mass_of(&self, hull: &Hull, notes: &mut Vec<String>) -> Result<f64> {
         let rho = self.water.density_kg_m3;
-        let mass = match (self.loading.displacement_t, self.loading.draft_m) {
-            (Some(d), _) => d * 1000.0,
-            (None, Some(t)) => displacement_at_draft(hull, t, rho)?,
+        // The field the user gave (or the hull file's) and its value in its own units, for
+        // the messages: a displacement derived from a draught is said of the draught.
+        let (mass, field, given) = match (self.loading.displacement_t, self.loading.draft_m) {
+            (Some(d), _) => (d * 1000.0, "loading.displacement_t", format!("{d}")),
+            (None, Some(t)) => (
+                displacement_at_draft(hull, t, rho)?,
+                "loading.draft_m",
+                format!("{t}"),
+            ),
             (None, None) => match hull.particulars.displacement_t {
-                Some(d) => d * 1000.0,
+                Some(d) => (
+                    d * 1000.0,
+                    "the hull file's particulars.displacement_t",
+                    format!("{d}"),
+                ),
                 None => {
                     let t = 0.4 * hull.height_m();
                     notes.push(format!(
                         "assumed an even-keel draft of {t:.3} m (40 % of the hull's height): give loading.displacement_t or loading.draft_m"
                     ));
-                    displacement_at_draft(hull, t, rho)?
+                    (
+                        displacement_at_draft(hull, t, rho)?,
+                        "the assumed draught (40 % of the hull's height)",
+                        format!("{t:.3}"),
+                    )
                 }
             },
+        };
+        let derived = if field == "loading.displacement_t" {
+            String::new()
+        } else {
+            format!(
+                "gives a displacement of {} t, which ",
+                crate::error::shown_number(mass / 1000.0)
+            )
         };
         let (vol_total, _) = hull.mesh.volume_and_centroid();
         let lightest = crate::hydrostatics::LIGHTEST_FRACTION * vol_total * rho;
         if mass < lightest {
             return Err(Error::field(
-                "loading.displacement_t",
-                mass / 1000.0,
+                field,
+                given,
                 format!(
-                    "is too light for {} to float on its mesh: at least {} t (a thousandth of what it displaces immersed to the deck); the displacement is in tonnes",
+                    "{derived}is too light for {} to float on its mesh: at least {} t (a thousandth of what it displaces immersed to the deck); the displacement is in tonnes",
                     crate::error::user_text(&hull.name),
                     crate::error::shown_number(lightest / 1000.0)
                 ),
@@ -520,11 +542,11 @@ impl Scenario {
         }
         if mass / rho >= vol_total {
             return Err(Error::field(
-                "loading.displacement_t",
-                format!("{:.1}", mass / 1000.0),
+                field,
+                given,
                 format!(
-                    "is more than {} can float: {:.1} t with the whole hull immersed in water of {rho} kg/m³",
-                    hull.name,
+                    "{derived}is more than {} can float: {:.1} t with the whole hull immersed in water of {rho} kg/m³",
+                    crate::error::user_text(&hull.name),
                     vol_total * rho / 1000.0
                 ),
             ));

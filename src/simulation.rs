@@ -550,7 +550,7 @@ impl CaseMoment {
             let spec = inputs.lever()?;
             let heeling = hydrostatics::heeling(ship, st, spec)?;
             let words = match spec {
-                LeverSpec::Lever(l) => format!("constant lever {l} m as given"),
+                LeverSpec::Lever(l) => format!("constant lever {} m as given", crate::error::round_trip(l)),
                 LeverSpec::TargetDynamicAngle(a) => format!(
                     "study mode: lever {:.4} m sized so that the still-water energy balance gives a {:.1}° dynamic angle on this loading; it is re-sized whenever the loading changes, so it does not show what a change of loading does (give heeling.lever_m or heeling.cause for that)",
                     heeling.lever_m,
@@ -580,10 +580,25 @@ impl CaseMoment {
                         "the gust needs the windage",
                     )
                 })?;
-            let start = w.roll_back_heel_deg.ok_or_else(|| {
-                Error::Loading(
+            let start = w.roll_back_heel_deg.ok_or_else(|| match w.phi0_deg {
+                // No steady heel: the wind the user gave is larger than the ship can balance,
+                // which is said of the windage, not of the loading.
+                None if st.gm > 0.0 => Error::field(
+                    "criteria.windage_area_m2",
+                    officer
+                        .windage_area_m2
+                        .map_or("null".to_string(), crate::error::round_trip),
+                    format!(
+                        "gives a steady wind lever lw1 = {} m that no heel of this loading balances (the largest GZ is {} m): there is no steady heel φ0 under the wind, so no rolled-back heel φ0 − φ1 for the gust to start from",
+                        crate::error::shown_number(w.lw1_m),
+                        crate::error::shown_number(
+                            st.spline.gz.iter().copied().fold(0.0, f64::max)
+                        )
+                    ),
+                ),
+                _ => Error::Loading(
                     "the weather criterion gives no roll-back heel φ0 − φ1 (no heel under the steady wind, or no positive GM): the gust cannot be run".into(),
-                )
+                ),
             })?;
             from = start.to_radians();
             gust_start = Some(from);

@@ -20,6 +20,15 @@ fn tmp(name: &str, bytes: &[u8]) -> String {
 /// Run with a deadline (a hang is a failure, not a stuck test: exit code −2). `HEELWAVE_BIN` runs the
 /// table against another build (e.g. an older one, to see which cases it fails).
 fn run(args: &[String], stdin: &str) -> (i32, String, String) {
+    let deadline = std::env::var("HEELWAVE_DEADLINE_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(120);
+    run_within(args, stdin.as_bytes(), deadline)
+}
+
+/// [`run`] with its deadline in s and the standard input as bytes.
+fn run_within(args: &[String], stdin: &[u8], deadline: u64) -> (i32, String, String) {
     let bin = std::env::var("HEELWAVE_BIN").unwrap_or(env!("CARGO_BIN_EXE_heelwave").into());
     let mut child = Command::new(bin)
         .args(args)
@@ -32,13 +41,9 @@ fn run(args: &[String], stdin: &str) -> (i32, String, String) {
         .stdin
         .take()
         .unwrap()
-        .write_all(stdin.as_bytes())
+        .write_all(stdin)
         .unwrap();
     let start = Instant::now();
-    let deadline = std::env::var("HEELWAVE_DEADLINE_S")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(120);
     loop {
         if child.try_wait().unwrap().is_some() {
             break;
@@ -258,6 +263,29 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             .collect::<String>()
             .as_bytes(),
     );
+    // Issue 28, cause 5: records that are not decays.
+    let decay_csv = |name: &str, roll_deg: &dyn Fn(f64) -> f64| {
+        tmp(
+            name,
+            (0..600)
+                .map(|i| {
+                    let t = i as f64 * 0.1;
+                    format!("{t},{}\n", roll_deg(t))
+                })
+                .collect::<String>()
+                .as_bytes(),
+        )
+    };
+    let growing_decay = decay_csv("growing.csv", &|t| 2.0 * (0.05 * t).exp() * (0.6 * t).cos());
+    let square_decay = decay_csv("square.csv", &|t| 5.0 * (0.6 * t).cos().signum());
+    // A path to an unrelated file: its lines are not echoed.
+    let unrelated = tmp("notes.txt", b"root:x:0:0:root:/root:/bin/bash\nsecret line two\n");
+    let unrelated_csv = tmp("notes.csv", b"root:x:0:0:root:/root:/bin/bash\nsecret line two\n");
+    let dims = |extra: &str| {
+        format!(
+            r#"{{"hull":"dimensions","hull_spec":{{"lpp_m":100,"beam_m":10,"draft_m":5,"depth_m":8,{extra}}}}}"#
+        )
+    };
     let following =
         |v: f64| format!(r#"{{"speed_m_s":{v},"wave":{{"omega_rad_s":0.6283,"heading_deg":0}}}}"#);
     let hull = |p: &str, extra: &str| {
@@ -858,6 +886,68 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             format!("{{{w}}}"),
             "--pressure",
         ),
+        // Issue 28, cause 4: messages name what the user gave, in the user's words.
+        (
+            "hull_spec displacement more than L × B × T holds (CB 975.6)",
+            vec!["hydrostatics", "-"],
+            dims(r#""displacement_t":5000000"#),
+            "scenario field `hull_spec.displacement_t` = 5000000: is more than the box",
+        ),
+        (
+            "hull_spec displacement of a CP above 1 (said of the displacement)",
+            vec!["hydrostatics", "-"],
+            dims(r#""displacement_t":4800,"midship_coefficient":0.9"#),
+            "scenario field `hull_spec.displacement_t` = 4800: the displacement gives CB",
+        ),
+        (
+            "draught of 1e-300 m (names the draught too)",
+            vec!["hydrostatics", "-"],
+            r#"{"loading":{"draft_m":1e-300}}"#.into(),
+            "or loading.draft_m (m)",
+        ),
+        (
+            "component count -1 (no Rust type)",
+            vec!["hydrostatics", "-"],
+            r#"{"sea_state":{"hs_m":2,"tp_s":8,"component_count":-1}}"#.into(),
+            "expected a whole number from 0 to 4294967295",
+        ),
+        (
+            "sea seed 1.5 (no Rust type)",
+            vec!["hydrostatics", "-"],
+            r#"{"sea_state":{"hs_m":2,"tp_s":8,"seed":1.5}}"#.into(),
+            "expected a whole number (0 or more)",
+        ),
+        (
+            "gust under a windage of 1e6 m² (said of the windage, not the loading)",
+            vec!["heeling", "-"],
+            r#"{"heeling":{"cause":{"kind":"wind"},"shape":"gust"},"criteria":{"windage_area_m2":1000000,"windage_height_m":10}}"#.into(),
+            "scenario field `criteria.windage_area_m2` = 1000000: gives a steady wind lever",
+        ),
+        (
+            "hull path to an unrelated text file (its lines not echoed)",
+            vec!["hydrostatics", "-"],
+            hull(&unrelated, ""),
+            "found text that is not numbers: this is not a WAMIT GDF file",
+        ),
+        (
+            "decay-fit of an unrelated text file (its lines not echoed)",
+            vec!["decay-fit", &unrelated_csv],
+            String::new(),
+            "line 2, the first after the header: it is text",
+        ),
+        // Issue 28, cause 5: a decay fit of a record that is not a decay.
+        (
+            "decay record that grows",
+            vec!["decay-fit", &growing_decay],
+            String::new(),
+            "this roll grows",
+        ),
+        (
+            "decay record that is a square wave",
+            vec!["decay-fit", &square_decay],
+            String::new(),
+            "this is not a free decay",
+        ),
         (
             "coordinates of 1e150 (no 150-digit numbers)",
             vec!["hydrostatics", "-"],
@@ -940,4 +1030,144 @@ fn byte_order_mark_at_the_start_of_a_scenario_is_accepted() {
     let p = tmp("bom.json", "\u{feff}{}".as_bytes());
     let (code, _, err) = run(&["hydrostatics".to_string(), p], "");
     assert_eq!(code, 0, "{err}");
+}
+
+/// Issue 28, cause 3: no batch input may hang the batch, abort it or lose the lines after a
+/// bad one; an input that cannot be read exits non-zero. Each case failed before the reader
+/// thread and the limits (a directory exited 0; `/dev/zero` read for a minute printing
+/// nothing; `--threads 100000` printed nothing for a minute; a path 20 000 fields deep
+/// overflowed the stack; a 2 MB line was refused at 1 MiB).
+#[test]
+fn batch_inputs_cannot_hang_abort_or_lose_lines() {
+    let s = |x: &str| x.to_string();
+    let good = r#"{"id":"ok","command":"hydrostatics","scenario":{"hull":"box_barge"}}"#;
+    let lines = |out: &str| -> Vec<serde_json::Value> {
+        out.lines()
+            .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}")))
+            .collect()
+    };
+    let mut failures = Vec::new();
+    let mut check = |name: &str, bad: bool, what: String| {
+        if bad {
+            failures.push(format!("{name}: {what}"));
+        }
+    };
+
+    // A folder, by path and on standard input: a non-zero exit naming it.
+    let dir = std::env::temp_dir().to_string_lossy().into_owned();
+    let (code, out, err) = run_within(&[s("batch"), dir.clone()], b"", 30);
+    check(
+        "a folder",
+        code == 0 || !out.is_empty() || !err.contains("it is a folder") || err.contains("panicked"),
+        format!("exit {code}, stdout {out:?}, stderr {err:?}"),
+    );
+
+    // /dev/zero: one error line naming the limit at once, then a stop with a clear error.
+    let (code, out, err) = run_within(&[s("batch"), s("/dev/zero")], b"", 30);
+    check(
+        "/dev/zero",
+        code == 0
+            || !out.contains("longer than the limit of 16777216 bytes")
+            || !err.contains("not JSON Lines"),
+        format!("exit {code}, stdout {:?}, stderr {err:?}", out.chars().take(300).collect::<String>()),
+    );
+
+    // Threads beyond the maximum: refused at once, naming the option.
+    for n in ["100000", "18446744073709551615"] {
+        let (code, out, err) = run_within(&[s("batch"), s("--threads"), s(n)], good.as_bytes(), 30);
+        check(
+            &format!("--threads {n}"),
+            code == 0 || !out.is_empty() || !err.contains("option `--threads`") || !err.contains("at most 256"),
+            format!("exit {code}, stderr {err:?}"),
+        );
+    }
+
+    // A grid path 20 000 fields deep: an error line for it, and the next line still runs.
+    let deep = format!(
+        r#"{{"id":"deep","command":"hydrostatics","grid":[{{"field":"scenario{}","values":[1]}}]}}"#,
+        ".a".repeat(20_000)
+    );
+    let (code, out, err) = run_within(&[s("batch")], format!("{deep}\n{good}\n").as_bytes(), 60);
+    let got = lines(&out);
+    check(
+        "a grid path 20 000 fields deep",
+        code != 0
+            || got.len() != 2
+            || got[0]["ok"] != false
+            || !got[0]["error"].as_str().unwrap_or("").contains("20001 fields deep: at most 32")
+            || got[1]["ok"] != true,
+        format!("exit {code}, stdout {out:?}, stderr {err:?}"),
+    );
+
+    // A valid line of 2 MB (white space inside the object) runs: the limit is 16 MiB.
+    let big = format!(
+        r#"{{"id":"big",{}"command":"hydrostatics","scenario":{{"hull":"box_barge"}}}}"#,
+        " ".repeat(2_000_000)
+    );
+    let (code, out, err) = run_within(&[s("batch")], format!("{big}\n{good}\n").as_bytes(), 60);
+    let got = lines(&out);
+    check(
+        "a valid 2 MB line",
+        code != 0 || got.len() != 2 || got[0]["ok"] != true || got[1]["ok"] != true,
+        format!("exit {code}, stdout {:?}, stderr {err:?}", out.chars().take(300).collect::<String>()),
+    );
+
+    // A line over the limit: its error line, and the batch goes on with the next one.
+    let huge = format!(r#"{{"id":"huge","pad":"{}"}}"#, "x".repeat(17 << 20));
+    let (code, out, err) = run_within(&[s("batch")], format!("{huge}\n{good}\n").as_bytes(), 60);
+    let got = lines(&out);
+    check(
+        "a 17 MiB line",
+        code != 0
+            || got.len() != 2
+            || !got[0]["error"].as_str().unwrap_or("").contains("longer than the limit")
+            || got[1]["ok"] != true,
+        format!("exit {code}, stdout {:?}, stderr {err:?}", out.chars().take(300).collect::<String>()),
+    );
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+/// Issue 28, causes 4 and 5 where the command succeeds: a batch option of the wrong type is
+/// named with its field and said without a Rust type; a lever of 1e-320 m is printed in its
+/// shortest round-trip form (it was a 330-digit decimal in `moment_cause`).
+#[test]
+fn batch_options_and_tiny_numbers_are_said_in_the_users_terms() {
+    let s = |x: &str| x.to_string();
+    let (code, out, err) = run(
+        &[s("batch")],
+        "{\"id\":1,\"command\":\"probability\",\"options\":{\"onsets\":-1}}\n{\"id\":2,\"command\":\"probability\",\"options\":{\"seeds\":1.5}}\n",
+    );
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let e1 = lines[0]["error"].as_str().unwrap();
+    assert!(e1.starts_with("option `options (onsets)` = -1:"), "{e1}");
+    assert!(e1.contains("expected a whole number (0 or more)") && !e1.contains("usize"), "{e1}");
+    let e2 = lines[1]["error"].as_str().unwrap();
+    assert!(e2.starts_with("option `options (seeds)` = 1.5:"), "{e2}");
+    assert!(!e2.contains("usize") && !e2.contains("u64"), "{e2}");
+
+    let (code, out, err) = run(&[s("heeling"), s("-")], r#"{"heeling":{"lever_m":1e-320}}"#);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["moment_cause"], "constant lever 1e-320 m as given");
+    // Its angles are the small-angle limits l/GM and 2 l/GM (they were 8e-32° and null);
+    // numbers this small are subnormal, with about 5 significant digits.
+    let gm = v["gm_m"].as_f64().unwrap();
+    let (s_deg, d_deg) = (
+        v["static_angle_deg"].as_f64().unwrap(),
+        v["dynamic_angle_deg"].as_f64().unwrap(),
+    );
+    assert!((s_deg / (1e-320 / gm).to_degrees() - 1.0).abs() < 1e-3, "{s_deg}");
+    assert!((d_deg / s_deg - 2.0).abs() < 1e-3, "{d_deg}");
+    assert!(v.get("notes").is_none(), "{out}");
+
+    // A lever no GZ reaches: its null angles are said, with why (they were null alone).
+    let (code, out, err) = run(&[s("heeling"), s("-")], r#"{"heeling":{"lever_m":5}}"#);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["static_angle_deg"].is_null() && v["dynamic_angle_deg"].is_null(), "{out}");
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("static_angle_deg is null: GZ (at most"), "{notes}");
+    assert!(notes.contains("dynamic_angle_deg is null"), "{notes}");
+    assert!(out.lines().all(|l| l.len() < 200), "a long line in {out}");
 }

@@ -246,3 +246,50 @@ fn the_same_input_gives_the_same_bytes_whatever_the_threads_and_the_cache() {
     std::fs::write(&path, &input).unwrap();
     assert_eq!(run(&["batch", path.to_str().unwrap()]), two);
 }
+
+/// Issue 28: a client that writes one line and waits gets its answer while its standard input
+/// stays open (the batch read, ran and wrote on one thread: each answer waited for the next
+/// line, the last for the end of the input). Each wait is bounded, so the test cannot hang.
+#[test]
+fn a_client_gets_each_answer_while_its_input_stays_open() {
+    use std::io::BufRead;
+    use std::time::Duration;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_heelwave"))
+        .args(["batch"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let stdout = child.stdout.take().unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines() {
+            if tx.send(line.unwrap()).is_err() {
+                break;
+            }
+        }
+    });
+    for (id, hull) in [("first", "box_barge"), ("second", "wigley")] {
+        writeln!(
+            stdin,
+            r#"{{"id":"{id}","command":"hydrostatics","scenario":{{"hull":"{hull}"}}}}"#
+        )
+        .unwrap();
+        stdin.flush().unwrap();
+        let answer = rx.recv_timeout(Duration::from_secs(60));
+        let Ok(answer) = answer else {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("no answer to line {id:?} within 60 s while the input is open");
+        };
+        let v: Value = serde_json::from_str(&answer).unwrap();
+        assert_eq!(v["id"], id, "{answer}");
+        assert_eq!(v["ok"], true, "{answer}");
+    }
+    drop(stdin);
+    let status = child.wait().unwrap();
+    assert!(status.success());
+    assert!(rx.recv_timeout(Duration::from_secs(10)).is_err());
+}

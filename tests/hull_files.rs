@@ -550,8 +550,23 @@ fn gdf_bad_header() {
     let m = err_msg(gdf::read_gdf("h.gdf", &with_line(2, "ULEN GRAV")));
     assert_contains(
         &m,
-        &["h.gdf", "line 2: expected `ULEN GRAV`", "found `ULEN GRAV`"],
+        &[
+            "h.gdf",
+            "line 2: expected `ULEN GRAV`",
+            "found text that is not numbers: this is not a WAMIT GDF file",
+        ],
     );
+    // Issue 28: a file that is not a GDF (a path to the wrong file) has its lines not echoed.
+    let m = err_msg(gdf::read_gdf(
+        "notes.txt",
+        "root:x:0:0:root
+secret line two
+three
+four
+",
+    ));
+    assert!(!m.contains("secret"), "{m}");
+    assert_contains(&m, &["notes.txt", "line 2", "not a WAMIT GDF file"]);
     let m = err_msg(gdf::read_gdf("h.gdf", &with_line(3, "2 0")));
     assert_contains(&m, &["line 3: expected `ISX ISY`", "found `2 0`"]);
     let m = err_msg(gdf::read_gdf("h.gdf", &with_line(4, "twelve")));

@@ -140,6 +140,7 @@ pub fn fit_decay(t: &[f64], roll_rad: &[f64]) -> Result<DecayFit> {
             format!("a decay fit needs at least {MIN_EXTREMA} roll peaks and troughs (one and a half cycles) clearly above the noise ({:.3} deg)", sigma.to_degrees()),
         ));
     }
+    check_decays(&ext, sigma)?;
     let start = extinction(&ext, sigma);
     let (phi0, rate0) = initial_state(t, roll_rad, offset, start.omega_rad_s);
     let p0 = Params {
@@ -169,6 +170,25 @@ pub fn fit_decay(t: &[f64], roll_rad: &[f64]) -> Result<DecayFit> {
             "decay fit: the standard errors of α and β cannot be computed from this record ({} samples): it does not determine them",
             n
         )));
+    }
+    // A record the free-decay model cannot follow (a square wave, steps, a forced roll) is
+    // refused: its α and β would describe nothing. A clean decay leaves the noise (a few
+    // hundredths of a degree); a square wave 30 % of its RMS ([`MAX_UNEXPLAINED`]).
+    let rms_roll = (roll_rad.iter().map(|y| (y - p.offset).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let rms_residual = (ssr / n as f64).sqrt();
+    if rms_residual > MAX_UNEXPLAINED * rms_roll {
+        return Err(Error::field(
+            "decay record",
+            format!(
+                "fit residual {} deg RMS of a roll of {} deg RMS",
+                crate::error::shown_number(rms_residual.to_degrees()),
+                crate::error::shown_number(rms_roll.to_degrees())
+            ),
+            format!(
+                "the best free decay leaves more than {:.0} % of the roll unexplained: this is not a free decay (a square wave, steps or a forced roll?)",
+                100.0 * MAX_UNEXPLAINED
+            ),
+        ));
     }
     let method = format!(
         "extinction curve over {} half cycles for the start values, then Levenberg–Marquardt on the integrated 1-DoF decay (Dormand–Prince with sensitivity equations) over {} samples; cubic stiffness {} (F = {:.3e})",
@@ -260,6 +280,34 @@ fn check_record(t: &[f64], y: &[f64]) -> Result<()> {
                 crate::error::shown_number((hi - lo).to_degrees())
             ),
             format!("a decay fit needs a roll range of at least {MIN_RANGE_DEG} deg (is the roll column in degrees?)"),
+        ));
+    }
+    Ok(())
+}
+
+/// Largest RMS of the fit's residual against the RMS of the roll about its offset: above
+/// it the record is not a free decay. The fundamental of a square wave leaves
+/// √(1 − 8/π²) = 44 % of its RMS, and the best decay with a softening cubic stiffness that
+/// flattens its tops still 30 % (a 5° square wave of period 10.5 s); a decay with noise of a
+/// tenth of its RMS leaves 10 %.
+pub const MAX_UNEXPLAINED: f64 = 0.2;
+
+/// Refuse a record whose swings grow: the mean amplitude of the last third of the extrema
+/// above that of the first third by more than 5 % and 3σ of the noise (a constant swing,
+/// undamped, passes; a decay with noise cannot grow by that much).
+fn check_decays(ext: &[(f64, f64)], sigma: f64) -> Result<()> {
+    let third = (ext.len() / 3).max(1);
+    let mean = |e: &[(f64, f64)]| e.iter().map(|x| x.1.abs()).sum::<f64>() / e.len() as f64;
+    let (first, last) = (mean(&ext[..third]), mean(&ext[ext.len() - third..]));
+    if last > 1.05 * first + 3.0 * sigma {
+        return Err(Error::field(
+            "decay record",
+            format!(
+                "roll amplitude growing from {} deg to {} deg",
+                crate::error::shown_number(first.to_degrees()),
+                crate::error::shown_number(last.to_degrees())
+            ),
+            "a decay fit needs a free decay, whose swings shrink: this roll grows (a forced or unstable roll?)",
         ));
     }
     Ok(())
@@ -701,14 +749,23 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
             ),
         ));
     }
-    let bad = |line: usize, content: &str, reason: String| {
-        Error::field(
-            "decay_csv",
-            format!("line {line}: `{}`", crate::error::user_text(content)),
-            reason,
-        )
-    };
     let (mut t, mut roll) = (Vec::new(), Vec::new());
+    // A line is echoed once the file has shown it is a record (a line of numbers read); a
+    // file whose first data line is already text is not a decay record (a path to the wrong
+    // file), and its lines, which may be anything, are not echoed.
+    let bad = |line: usize, content: &str, reason: String, read: usize| {
+        let shown = if read > 0 || content.split(|c: char| c == ',' || c == ';' || c.is_whitespace()).filter(|f| !f.is_empty()).all(|f| f.trim_matches('"').parse::<f64>().is_ok()) {
+            format!("line {line}: `{}`", crate::error::user_text(content))
+        } else {
+            format!("line {line}, the first after the header")
+        };
+        let reason = if shown.ends_with('`') {
+            reason
+        } else {
+            "it is text, not a time (s) and a roll (deg): is this a roll-decay CSV?".to_string()
+        };
+        Error::field("decay_csv", shown, reason)
+    };
     let mut first = true;
     let mut last_line = 0;
     for (i, raw) in text.lines().enumerate() {
@@ -750,6 +807,7 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
                     "{} columns; expected 2: time (s) and roll (deg)",
                     fields.len()
                 ),
+                t.len(),
             ));
         }
         let names = ["time", "roll"];
@@ -766,6 +824,7 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
                             names[c],
                             crate::error::user_text(&fields[c])
                         ),
+                        t.len(),
                     ))
                 }
                 None => {
@@ -777,6 +836,7 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
                             names[c],
                             crate::error::user_text(&fields[c])
                         ),
+                        t.len(),
                     ))
                 }
             }
@@ -791,6 +851,7 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
                         crate::error::shown_number(v[0]),
                         crate::error::shown_number(prev)
                     ),
+                    t.len(),
                 ));
             }
         }
@@ -799,6 +860,7 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
                 line,
                 content,
                 format!("more than {MAX_SAMPLES} samples: resample the record (a decay test lasts 10–20 roll periods)"),
+                t.len(),
             ));
         }
         t.push(v[0]);

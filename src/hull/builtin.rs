@@ -4,6 +4,7 @@
 //! built once per process and density, then copied.
 //! Depends on: `hull::sections`, `hull::stl`, `hull::gdf`, `hull::check`.
 
+use crate::error::round_trip;
 use super::{
     check_mesh, gdf, stl, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG,
 };
@@ -239,7 +240,12 @@ pub fn box_barge_file(l: f64, b: f64, d: f64, t: f64, kg: f64) -> HullFile {
     HullFile {
         format: HULL_FORMAT_TAG.to_string(),
         name: "box barge".into(),
-        source: format!("analytic box, L {l} m, B {b} m, D {d} m"),
+        source: format!(
+            "analytic box, L {} m, B {} m, D {} m",
+            round_trip(l),
+            round_trip(b),
+            round_trip(d)
+        ),
         lpp_m: l,
         particulars: analytic_particulars(l * b * t * 1.025, kg, l, b),
         sections: vec![
@@ -281,7 +287,13 @@ pub fn wigley_file(l: f64, b: f64, t: f64, d: f64, nx: usize, nz: usize) -> Hull
     HullFile {
         format: HULL_FORMAT_TAG.to_string(),
         name: "Wigley".into(),
-        source: format!("analytic Wigley hull, L {l} m, B {b} m, T {t} m, D {d} m: V = 4/9·LBT, KB = 5T/8, I_T = 4/105·LB³"),
+        source: format!(
+            "analytic Wigley hull, L {} m, B {} m, T {} m, D {} m: V = 4/9·LBT, KB = 5T/8, I_T = 4/105·LB³",
+            round_trip(l),
+            round_trip(b),
+            round_trip(t),
+            round_trip(d)
+        ),
         lpp_m: l,
         // GMt = KB + BMt − KG = 5T/8 + 3B²/(35T)... − KG: 1.78 m for the default hull.
         particulars: analytic_particulars(volume * 1.025, 0.56 * t, l, b),

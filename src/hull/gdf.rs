@@ -62,6 +62,14 @@ fn shown(line: &str) -> String {
     if t.is_empty() {
         return "an empty line".to_string();
     }
+    // A header line of words, not numbers, is a file that is not a GDF at all (a path to the
+    // wrong file): its text is not echoed, since it may be anything the user pointed at.
+    if t.split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|w| !w.is_empty())
+        .any(|w| parse_real(w).is_none())
+    {
+        return "text that is not numbers: this is not a WAMIT GDF file (a hull file is an STL, a GDF or a .hull.json)".to_string();
+    }
     format!("`{}`", user_text(t))
 }
 

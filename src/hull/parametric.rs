@@ -22,6 +22,7 @@
 //! its particulars (displacement, LCG at the LCB so it floats level).
 //! Depends on: `hull::sections`, `hull::builtin`, `hydrostatics` (table at a pose), `ship`.
 
+use crate::error::round_trip;
 use super::{builtin_file, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG};
 use crate::hydrostatics::{table_at, HydrostaticTable};
 use crate::pressure::Pose;
@@ -190,6 +191,26 @@ impl HullSpec {
             (None, Some(d)) if !(d.is_finite() && d > 0.0) => {
                 return Err(bad("displacement_t", d, "must be positive"))
             }
+            (None, Some(d)) => {
+                // Said of the displacement the user gave, not of the block coefficient it
+                // implies (CB = Δ/(ρ L B T) of 952.7 named a field the user never wrote).
+                let full = self.density_kg_m3 * self.lpp_m * self.beam_m * self.draft_m / 1000.0;
+                if d > full {
+                    return Err(bad(
+                        "displacement_t",
+                        d,
+                        format!(
+                            "is more than the box L × B × T = {} × {} × {} m holds in water of {} kg/m³ ({} t): the block coefficient Δ/(ρ L B T) would be {}, and it is at most 1",
+                            round_trip(self.lpp_m),
+                            round_trip(self.beam_m),
+                            round_trip(self.draft_m),
+                            round_trip(self.density_kg_m3),
+                            crate::error::shown_number(full),
+                            crate::error::shown_number(d / full)
+                        ),
+                    ));
+                }
+            }
             _ => {}
         }
         if let Some(cm) = self.midship_coefficient {
@@ -213,6 +234,22 @@ impl HullSpec {
             ));
         }
         Ok(())
+    }
+
+    /// The field that sets the block coefficient, as the user gave it (for messages): the
+    /// block coefficient, or the displacement with the coefficient it implies.
+    fn cb_given(&self, cb: f64) -> (&'static str, String, String) {
+        match (self.block_coefficient, self.displacement_t) {
+            (None, Some(d)) => (
+                "displacement_t",
+                round_trip(d),
+                format!(
+                    "the displacement gives CB = Δ/(ρ L B T) = {}: ",
+                    crate::error::shown_number(cb)
+                ),
+            ),
+            _ => ("block_coefficient", round_trip(cb), String::new()),
+        }
     }
 
     /// The asked block coefficient: given, or from the displacement.
@@ -433,12 +470,13 @@ fn parametric(spec: &HullSpec, density: MeshDensity) -> Result<BuiltHull> {
         ));
     }
     let cp = cb / cm;
+    let (cb_field, cb_value, cb_why) = spec.cb_given(cb);
     if !(cp > p && cp < 1.0) {
         return Err(bad(
-            "block_coefficient",
-            cb,
+            cb_field,
+            cb_value,
             format!(
-                "CP = CB/CM = {cp:.4} must lie between the parallel middle body fraction {p} and 1"
+                "{cb_why}CP = CB/CM = {cp:.4} must lie between the parallel middle body fraction {p} and 1"
             ),
         ));
     }
@@ -456,10 +494,11 @@ fn parametric(spec: &HullSpec, density: MeshDensity) -> Result<BuiltHull> {
         let cp_s = cb_s / cm_s;
         if !(cm_s > 0.5 && cm_s < 1.0 && cp_s > p && cp_s < 1.0) {
             return Err(bad(
-                "block_coefficient",
-                cb,
+                cb_field,
+                cb_value,
                 format!(
-                    "the parametric form cannot reach CB {cb} with CM {cm} and p {p} once panelled"
+                    "{cb_why}the parametric form cannot reach CB {} with CM {cm} and p {p} once panelled",
+                    crate::error::shown_number(cb)
                 ),
             ));
         }
@@ -474,7 +513,12 @@ fn parametric(spec: &HullSpec, density: MeshDensity) -> Result<BuiltHull> {
         if (ev - 1.0).abs() < TOLERANCE && (em - 1.0).abs() < TOLERANCE {
             let ach = achieved(&tab, rho);
             file.particulars = particulars(&ach, rho);
-            file.name = format!("parametric hull {l} × {bm} × {t} m");
+            file.name = format!(
+                "parametric hull {} × {} × {} m",
+                round_trip(l),
+                round_trip(bm),
+                round_trip(t)
+            );
             let mut hull = file.to_hull(density)?;
             hull.notes.push(format!(
                 "{}: generalised Wigley form, CB {:.4}, CM {:.4}, CP {:.4}, Awp {:.1} m², {:.1} t at T {t} m ({it} iterations on a = {a:.4}, b = {bexp:.4})",
@@ -576,7 +620,13 @@ fn scaled_parent(
     }
     let scaled = scale_sections(parent, l / parent.lpp_m, bm / pt.bwl_m, (t0, d0), (t, d));
     let cb_target = spec.block_coefficient();
-    let name = format!("{} scaled to {l} × {bm} × {t} m", parent.name);
+    let name = format!(
+        "{} scaled to {} × {} × {} m",
+        parent.name,
+        round_trip(l),
+        round_trip(bm),
+        round_trip(t)
+    );
     let finish = |mut file: HullFile, gamma: Option<f64>, it: usize| -> Result<BuiltHull> {
         let hull = file.to_hull(density)?;
         let tab = measure(&hull, t, rho)?;
@@ -596,8 +646,13 @@ fn scaled_parent(
         );
         let mut hull = file.to_hull(density)?;
         hull.notes.push(format!(
-            "{name}: CB {:.4}, CM {:.4}, {:.1} t at T {t} m (parent CB {:.4}, CM {:.4})",
-            ach.cb, ach.cm, ach.displacement_t, pt.cb, pt.cm
+            "{name}: CB {:.4}, CM {:.4}, {:.1} t at T {} m (parent CB {:.4}, CM {:.4})",
+            ach.cb,
+            ach.cm,
+            ach.displacement_t,
+            round_trip(t),
+            pt.cb,
+            pt.cm
         ));
         Ok(BuiltHull {
             hull,
@@ -618,12 +673,13 @@ fn scaled_parent(
     if (cb / pt.cb - 1.0).abs() < TOLERANCE {
         return finish(scaled, None, 0);
     }
+    let (cb_field, cb_value, cb_why) = spec.cb_given(cb);
     if parent.sections.len() < 3 {
         return Err(bad(
-            "block_coefficient",
-            cb,
+            cb_field,
+            cb_value,
             format!(
-                "{} has CB {:.4} and no sections to move: scaling keeps its CB",
+                "{cb_why}{} has CB {:.4} and no sections to move: scaling keeps its CB",
                 parent.name, pt.cb
             ),
         ));
@@ -651,10 +707,10 @@ fn scaled_parent(
         c1 = cb_of(g1)?;
     }
     Err(bad(
-        "block_coefficient",
-        cb,
+        cb_field,
+        cb_value,
         format!(
-            "{} (CB {:.4}) cannot be brought to this CB by moving its sections",
+            "{cb_why}{} (CB {:.4}) cannot be brought to this CB by moving its sections",
             parent.name, pt.cb
         ),
     ))
