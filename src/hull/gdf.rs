@@ -62,15 +62,21 @@ fn shown(line: &str) -> String {
     if t.is_empty() {
         return "an empty line".to_string();
     }
-    // A header line of words, not numbers, is a file that is not a GDF at all (a path to the
-    // wrong file): its text is not echoed, since it may be anything the user pointed at.
-    if t.split(|c: char| c.is_whitespace() || c == ',')
+    format!("`{}`", user_text(t))
+}
+
+/// Line 2 as [`shown`] gives it, unless it is words, not numbers: line 2 is the first a GDF
+/// is known by, and a file whose line 2 is text is not a GDF at all (a path to the wrong
+/// file), so its text, which may be anything the user pointed at, is not echoed.
+fn shown_line_2(line: &str) -> String {
+    if line
+        .split(|c: char| c.is_whitespace() || c == ',')
         .filter(|w| !w.is_empty())
         .any(|w| parse_real(w).is_none())
     {
         return "text that is not numbers: this is not a WAMIT GDF file (a hull file is an STL, a GDF or a .hull.json)".to_string();
     }
-    format!("`{}`", user_text(t))
+    shown(line)
 }
 
 /// Read a WAMIT low-order GDF file into a welded triangle mesh (m, coordinates as given).
@@ -112,7 +118,7 @@ pub fn read_gdf(name: &str, text: &str) -> Result<Mesh> {
             name,
             format!(
                 "line 2: expected `ULEN GRAV` (two positive numbers: length scale in m, gravity in m/s²), found {}",
-                shown(&toks.join(" "))
+                shown_line_2(&toks.join(" "))
             ),
         )
     };
