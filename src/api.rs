@@ -98,7 +98,12 @@ pub fn heeling_in(
     let m = simulation::moment_of(&inputs, &st)?;
     // A null angle is said, with why (it was null without a word).
     let mut notes = Vec::new();
-    let largest_gz = st.spline.gz.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let largest_gz = st
+        .spline
+        .gz
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
     let max_heel = st.spline.max_heel().to_degrees();
     if m.heeling.static_angle_deg.is_none() {
         notes.push(format!(

@@ -202,11 +202,9 @@ fn options_of<T: Serialize + for<'de> Deserialize<'de>>(defaults: T, given: &Val
         });
         let why = crate::error::quoted_user_text(&crate::error::serde_words(&e.to_string()));
         match culprit {
-            Some((k, v)) => Error::option(
-                &format!("options ({})", crate::error::user_text(k)),
-                v,
-                why,
-            ),
+            Some((k, v)) => {
+                Error::option(&format!("options ({})", crate::error::user_text(k)), v, why)
+            }
             None => Error::option("options", given, why),
         }
     })
@@ -637,7 +635,11 @@ pub fn check_threads(threads: usize, option: &str) -> Result<()> {
     }
     if threads == 0 {
         if let Ok(text) = std::env::var("RAYON_NUM_THREADS") {
-            if text.trim().parse::<u128>().is_ok_and(|n| n > MAX_THREADS as u128) {
+            if text
+                .trim()
+                .parse::<u128>()
+                .is_ok_and(|n| n > MAX_THREADS as u128)
+            {
                 return Err(Error::option(
                     &format!("RAYON_NUM_THREADS (the default of {option})"),
                     text,
@@ -1074,6 +1076,68 @@ mod tests {
     }
 
     #[test]
+    fn the_line_reader_refuses_an_endless_line_at_once_and_then_stops() {
+        // An input with no line break at all (as /dev/zero): one error for the line as soon
+        // as the limit is passed, then the end, with the reason kept.
+        let mut lines = LineReader::new(
+            std::io::BufReader::new(std::io::Read::take(std::io::repeat(b'x'), 1 << 40)),
+            "endless",
+        );
+        let failure = lines.failure();
+        let first = lines.next().unwrap().unwrap_err().to_string();
+        assert!(
+            first.contains("longer than the limit of 16777216 bytes"),
+            "{first}"
+        );
+        assert!(failure.lock().unwrap().is_none());
+        assert!(lines.next().is_none());
+        let why = failure.lock().unwrap().clone().unwrap().to_string();
+        assert!(
+            why.contains("endless: line 1 goes on for more than"),
+            "{why}"
+        );
+        assert!(why.contains("not JSON Lines"), "{why}");
+        // Ordinary lines: CRLF and LF, a blank line, a last line without a break; a long
+        // line that ends is skipped and the next one read.
+        let long = "y".repeat(LINE_CAP.bytes as usize + 10);
+        let text = format!("a\r\nb\n\n{long}\nc");
+        let lines = LineReader::new(std::io::Cursor::new(text.into_bytes()), "x");
+        let failure = lines.failure();
+        let got: Vec<String> = lines
+            .map(|l| l.unwrap_or_else(|e| format!("error: {e}")))
+            .collect();
+        assert_eq!(got.len(), 5);
+        assert_eq!(got[..3], ["a", "b", ""]);
+        assert!(got[3].starts_with("error: the line is longer than the limit"));
+        assert_eq!(got[4], "c");
+        assert!(failure.lock().unwrap().is_none());
+    }
+
+    #[test]
+    fn threads_and_grid_depth_are_bounded() {
+        assert!(check_threads(MAX_THREADS, "--threads").is_ok());
+        let e = check_threads(MAX_THREADS + 1, "--threads").unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("option `--threads` = 257: at most 256"),
+            "{e}"
+        );
+        let field = |n: usize| format!("scenario{}", ".a".repeat(n - 1));
+        let line = |n: usize| {
+            format!(
+                r#"{{"id":"g","grid":[{{"field":"{}","values":[1]}}]}}"#,
+                field(n)
+            )
+        };
+        assert!(ids(&line(MAX_GRID_PATH_SEGMENTS))[0].1.is_ok());
+        let why = ids(&line(MAX_GRID_PATH_SEGMENTS + 1))[0]
+            .1
+            .clone()
+            .unwrap_err();
+        assert!(why.contains("is 33 fields deep: at most 32"), "{why}");
+    }
+
+    #[test]
     fn an_unknown_command_or_option_is_refused_by_name() {
         let sc = Scenario::default();
         let e = run_command("simulat", &sc, &serde_json::json!({}), None, None).unwrap_err();
@@ -1083,6 +1147,19 @@ mod tests {
         let e =
             run_command("gz", &sc, &serde_json::json!({"heel_max": 3}), None, None).unwrap_err();
         assert!(e.to_string().contains("unknown field `heel_max`"), "{e}");
+        // A wrong type names the option, in words (it named `options` and `usize`).
+        let e = run_command(
+            "probability",
+            &sc,
+            &serde_json::json!({"seeds": 2, "onsets": -1}),
+            None,
+            None,
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "option `options (onsets)` = -1: invalid value: integer `-1`, expected a whole number (0 or more)"
+        );
         let e = run_command("heeling", &sc, &serde_json::json!({"x": 1}), None, None).unwrap_err();
         assert!(e.to_string().contains("heeling takes no options"), "{e}");
         let e = run_command(

@@ -13,9 +13,9 @@
 //! same at constant displacement.
 //! Depends on: `criteria::curve` (the GZ curve), `criteria::is_code` (wind lever), `error`.
 
-use crate::error::round_trip;
 use crate::criteria::curve::RightingCurve;
 use crate::criteria::is_code::{steady_wind_lever, GUST_FACTOR};
+use crate::error::round_trip;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 

@@ -37,12 +37,7 @@ fn run_within(args: &[String], stdin: &[u8], deadline: u64) -> (i32, String, Str
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin)
-        .unwrap();
+    child.stdin.take().unwrap().write_all(stdin).unwrap();
     let start = Instant::now();
     loop {
         if child.try_wait().unwrap().is_some() {
@@ -279,8 +274,14 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
     let growing_decay = decay_csv("growing.csv", &|t| 2.0 * (0.05 * t).exp() * (0.6 * t).cos());
     let square_decay = decay_csv("square.csv", &|t| 5.0 * (0.6 * t).cos().signum());
     // A path to an unrelated file: its lines are not echoed.
-    let unrelated = tmp("notes.txt", b"root:x:0:0:root:/root:/bin/bash\nsecret line two\n");
-    let unrelated_csv = tmp("notes.csv", b"root:x:0:0:root:/root:/bin/bash\nsecret line two\n");
+    let unrelated = tmp(
+        "notes.txt",
+        b"root:x:0:0:root:/root:/bin/bash\nsecret line two\n",
+    );
+    let unrelated_csv = tmp(
+        "notes.csv",
+        b"root:x:0:0:root:/root:/bin/bash\nsecret line two\n",
+    );
     let dims = |extra: &str| {
         format!(
             r#"{{"hull":"dimensions","hull_spec":{{"lpp_m":100,"beam_m":10,"draft_m":5,"depth_m":8,{extra}}}}}"#
@@ -1069,7 +1070,10 @@ fn batch_inputs_cannot_hang_abort_or_lose_lines() {
         code == 0
             || !out.contains("longer than the limit of 16777216 bytes")
             || !err.contains("not JSON Lines"),
-        format!("exit {code}, stdout {:?}, stderr {err:?}", out.chars().take(300).collect::<String>()),
+        format!(
+            "exit {code}, stdout {:?}, stderr {err:?}",
+            out.chars().take(300).collect::<String>()
+        ),
     );
 
     // Threads beyond the maximum: refused at once, naming the option.
@@ -1077,7 +1081,10 @@ fn batch_inputs_cannot_hang_abort_or_lose_lines() {
         let (code, out, err) = run_within(&[s("batch"), s("--threads"), s(n)], good.as_bytes(), 30);
         check(
             &format!("--threads {n}"),
-            code == 0 || !out.is_empty() || !err.contains("option `--threads`") || !err.contains("at most 256"),
+            code == 0
+                || !out.is_empty()
+                || !err.contains("option `--threads`")
+                || !err.contains("at most 256"),
             format!("exit {code}, stderr {err:?}"),
         );
     }
@@ -1094,7 +1101,10 @@ fn batch_inputs_cannot_hang_abort_or_lose_lines() {
         code != 0
             || got.len() != 2
             || got[0]["ok"] != false
-            || !got[0]["error"].as_str().unwrap_or("").contains("20001 fields deep: at most 32")
+            || !got[0]["error"]
+                .as_str()
+                .unwrap_or("")
+                .contains("20001 fields deep: at most 32")
             || got[1]["ok"] != true,
         format!("exit {code}, stdout {out:?}, stderr {err:?}"),
     );
@@ -1109,7 +1119,10 @@ fn batch_inputs_cannot_hang_abort_or_lose_lines() {
     check(
         "a valid 2 MB line",
         code != 0 || got.len() != 2 || got[0]["ok"] != true || got[1]["ok"] != true,
-        format!("exit {code}, stdout {:?}, stderr {err:?}", out.chars().take(300).collect::<String>()),
+        format!(
+            "exit {code}, stdout {:?}, stderr {err:?}",
+            out.chars().take(300).collect::<String>()
+        ),
     );
 
     // A line over the limit: its error line, and the batch goes on with the next one.
@@ -1120,11 +1133,22 @@ fn batch_inputs_cannot_hang_abort_or_lose_lines() {
         "a 17 MiB line",
         code != 0
             || got.len() != 2
-            || !got[0]["error"].as_str().unwrap_or("").contains("longer than the limit")
+            || !got[0]["error"]
+                .as_str()
+                .unwrap_or("")
+                .contains("longer than the limit")
             || got[1]["ok"] != true,
-        format!("exit {code}, stdout {:?}, stderr {err:?}", out.chars().take(300).collect::<String>()),
+        format!(
+            "exit {code}, stdout {:?}, stderr {err:?}",
+            out.chars().take(300).collect::<String>()
+        ),
     );
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 /// Issue 28, causes 4 and 5 where the command succeeds: a batch option of the wrong type is
@@ -1138,10 +1162,16 @@ fn batch_options_and_tiny_numbers_are_said_in_the_users_terms() {
         "{\"id\":1,\"command\":\"probability\",\"options\":{\"onsets\":-1}}\n{\"id\":2,\"command\":\"probability\",\"options\":{\"seeds\":1.5}}\n",
     );
     assert_eq!(code, 0, "{err}");
-    let lines: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let lines: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
     let e1 = lines[0]["error"].as_str().unwrap();
     assert!(e1.starts_with("option `options (onsets)` = -1:"), "{e1}");
-    assert!(e1.contains("expected a whole number (0 or more)") && !e1.contains("usize"), "{e1}");
+    assert!(
+        e1.contains("expected a whole number (0 or more)") && !e1.contains("usize"),
+        "{e1}"
+    );
     let e2 = lines[1]["error"].as_str().unwrap();
     assert!(e2.starts_with("option `options (seeds)` = 1.5:"), "{e2}");
     assert!(!e2.contains("usize") && !e2.contains("u64"), "{e2}");
@@ -1157,7 +1187,10 @@ fn batch_options_and_tiny_numbers_are_said_in_the_users_terms() {
         v["static_angle_deg"].as_f64().unwrap(),
         v["dynamic_angle_deg"].as_f64().unwrap(),
     );
-    assert!((s_deg / (1e-320 / gm).to_degrees() - 1.0).abs() < 1e-3, "{s_deg}");
+    assert!(
+        (s_deg / (1e-320 / gm).to_degrees() - 1.0).abs() < 1e-3,
+        "{s_deg}"
+    );
     assert!((d_deg / s_deg - 2.0).abs() < 1e-3, "{d_deg}");
     assert!(v.get("notes").is_none(), "{out}");
 
@@ -1165,9 +1198,15 @@ fn batch_options_and_tiny_numbers_are_said_in_the_users_terms() {
     let (code, out, err) = run(&[s("heeling"), s("-")], r#"{"heeling":{"lever_m":5}}"#);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert!(v["static_angle_deg"].is_null() && v["dynamic_angle_deg"].is_null(), "{out}");
+    assert!(
+        v["static_angle_deg"].is_null() && v["dynamic_angle_deg"].is_null(),
+        "{out}"
+    );
     let notes = v["notes"].to_string();
-    assert!(notes.contains("static_angle_deg is null: GZ (at most"), "{notes}");
+    assert!(
+        notes.contains("static_angle_deg is null: GZ (at most"),
+        "{notes}"
+    );
     assert!(notes.contains("dynamic_angle_deg is null"), "{notes}");
     assert!(out.lines().all(|l| l.len() < 200), "a long line in {out}");
 }

@@ -754,7 +754,12 @@ pub fn parse_decay_csv(text: &str) -> Result<(Vec<f64>, Vec<f64>)> {
     // file whose first data line is already text is not a decay record (a path to the wrong
     // file), and its lines, which may be anything, are not echoed.
     let bad = |line: usize, content: &str, reason: String, read: usize| {
-        let shown = if read > 0 || content.split(|c: char| c == ',' || c == ';' || c.is_whitespace()).filter(|f| !f.is_empty()).all(|f| f.trim_matches('"').parse::<f64>().is_ok()) {
+        let shown = if read > 0
+            || content
+                .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+                .filter(|f| !f.is_empty())
+                .all(|f| f.trim_matches('"').parse::<f64>().is_ok())
+        {
             format!("line {line}: `{}`", crate::error::user_text(content))
         } else {
             format!("line {line}, the first after the header")

@@ -586,8 +586,8 @@ mod cli {
     /// non-zero when the input cannot be read to its end (a directory, a read error, an
     /// input that is not JSON Lines), after writing the lines of the cases read before.
     fn batch(input: Option<&str>, threads: usize, share_setup: bool) -> Result<()> {
-        use std::io::Write;
         use heelwave::batch::LineReader;
+        use std::io::Write;
         heelwave::batch::check_threads(threads, "--threads")?;
         let start = std::time::Instant::now();
         let options = heelwave::batch::BatchOptions {
@@ -610,10 +610,8 @@ mod cli {
         };
         let (summary, failure) = match input {
             None | Some("-") => {
-                let lines = LineReader::new(
-                    std::io::BufReader::new(std::io::stdin()),
-                    "standard input",
-                );
+                let lines =
+                    LineReader::new(std::io::BufReader::new(std::io::stdin()), "standard input");
                 let failure = lines.failure();
                 let summary = heelwave::batch::run(lines, &options, Some(reader), &mut emit);
                 (summary, failure)

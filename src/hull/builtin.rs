@@ -4,10 +4,10 @@
 //! built once per process and density, then copied.
 //! Depends on: `hull::sections`, `hull::stl`, `hull::gdf`, `hull::check`.
 
-use crate::error::round_trip;
 use super::{
     check_mesh, gdf, stl, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG,
 };
+use crate::error::round_trip;
 use crate::input::SizeCap;
 use crate::{Error, Result};
 use std::sync::{Arc, Mutex};

@@ -22,8 +22,8 @@
 //! its particulars (displacement, LCG at the LCB so it floats level).
 //! Depends on: `hull::sections`, `hull::builtin`, `hydrostatics` (table at a pose), `ship`.
 
-use crate::error::round_trip;
 use super::{builtin_file, Hull, HullFile, MeshDensity, Particulars, Section, HULL_FORMAT_TAG};
+use crate::error::round_trip;
 use crate::hydrostatics::{table_at, HydrostaticTable};
 use crate::pressure::Pose;
 use crate::ship::Ship;
