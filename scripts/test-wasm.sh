@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Run heelwave's tests compiled to WebAssembly, with wasm-bindgen-test-runner (from the pinned
-# wasm-bindgen-cli) as cargo's runner for wasm32 (what `wasm-pack test` did, without it):
+# wasm-bindgen-cli) as cargo's runner for wasm32 (what `wasm-pack test` does; the test command runs Node's through wasm-pack):
 #
 #   scripts/test-wasm.sh node   [CARGO TEST ARGS]   every test, in Node (browser-only suites skip)
 #   scripts/test-wasm.sh chrome [CARGO TEST ARGS]   the run_in_browser suites, in headless
@@ -23,4 +23,4 @@ case "$where" in
     ;;
   *) echo "usage: scripts/test-wasm.sh node|chrome [cargo test args]" >&2; exit 2 ;;
 esac
-exec cargo test --"$(pin profile)" --target "$target" "$@"
+exec cargo test --profile "$(pin test_profile)" --target "$target" "$@"
