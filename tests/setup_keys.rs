@@ -33,7 +33,12 @@ fn batch_lines(input: &str, threads: usize, share_setup: bool) -> Vec<String> {
     };
     let mut out = Vec::new();
     batch::run(
-        input.lines().map(|l| Ok(l.to_string())),
+        // The batch reads its lines on a thread of its own: owned lines.
+        input
+            .lines()
+            .map(|l| Ok(l.to_string()))
+            .collect::<Vec<_>>()
+            .into_iter(),
         &options,
         None,
         &mut |line| {
