@@ -116,6 +116,35 @@ pub fn heeling_in(
             });
         }
     }
+    // A null angle is said, with why (it was null without a word).
+    let largest_gz = st
+        .spline
+        .gz
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let max_heel = st.spline.max_heel().to_degrees();
+    let lever = m.heeling.lever_m.abs();
+    if m.heeling.static_angle_deg.is_none() && st.spline.static_angle(lever).is_some() {
+        notes.push(
+            "static_angle_deg is null: GZ meets the heeling lever only beyond 90° of heel, which is no equilibrium of a ship that floats".to_string(),
+        );
+    } else if m.heeling.static_angle_deg.is_none() {
+        notes.push(format!(
+            "static_angle_deg is null: GZ (at most {} m) does not reach the heeling lever ({} m at upright) at any heel up to {max_heel:.0}°: no heel balances the moment, and the ship capsizes under it",
+            crate::error::shown_number(largest_gz),
+            crate::error::shown_number(m.heeling.lever_m)
+        ));
+    }
+    if m.heeling.dynamic_angle_deg.is_none() && st.spline.dynamic_angle(lever).is_some() {
+        notes.push(
+            "dynamic_angle_deg is null: the righting energy reaches the work of the heeling lever only beyond 90° of heel: the ship capsizes under the sudden moment in still water".to_string(),
+        );
+    } else if m.heeling.dynamic_angle_deg.is_none() {
+        notes.push(format!(
+            "dynamic_angle_deg is null: the righting energy does not reach the work of the heeling lever at any heel up to {max_heel:.0}°: the ship capsizes under the sudden moment in still water"
+        ));
+    }
     Ok(HeelingOut {
         notes,
         lever_curve: crate::outputs::LeverCurveOut::of(|phi| m.lever_at(phi)),

@@ -45,8 +45,9 @@ pub struct HeelingOut {
     pub moment_cause: String,
     /// The heeling lever against heel, as the statics and the time domain take it.
     pub lever_curve: LeverCurveOut,
-    /// What the reader must know about the angles (the angle of loll, a GZ that dips below
-    /// zero and rises again, and then where the run capsizes); absent when nothing.
+    /// What the reader must know about the angles: why an angle is null (no heel where GZ
+    /// reaches the lever, or the righting energy its work), the angle of loll, a GZ that dips
+    /// below zero and rises again, and then where the run capsizes; absent when nothing.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
 }

@@ -35,7 +35,7 @@
 //! `error`.
 
 use crate::hydrostatics::{hydrostatics, section_area, HydrostaticTable};
-use crate::pressure::{Pose, Workspace};
+use crate::pressure::Pose;
 use crate::ship::Ship;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -170,13 +170,12 @@ fn hull_form_at(ship: &Ship, pose: &Pose, table: &HydrostaticTable) -> HullForm 
         }
     }
     let mut sections = Vec::with_capacity(STATIONS);
-    let mut ws = Workspace::default();
     if x1 > x0 {
         let dx = (x1 - x0) / STATIONS as f64;
         for i in 0..STATIONS {
             let x = x0 + (i as f64 + 0.5) * dx;
             let (beam, draft) = beam_and_draft(ship, x, z_wl(x));
-            let area = section_area(ship, pose, x, &mut ws).max(0.0);
+            let area = section_area(ship, pose, x).max(0.0);
             sections.push(HullSection {
                 dx,
                 beam,

@@ -65,6 +65,20 @@ fn shown(line: &str) -> String {
     format!("`{}`", user_text(t))
 }
 
+/// Line 2 as [`shown`] gives it, unless it is words, not numbers: line 2 is the first a GDF
+/// is known by, and a file whose line 2 is text is not a GDF at all (a path to the wrong
+/// file), so its text, which may be anything the user pointed at, is not echoed.
+fn shown_line_2(line: &str) -> String {
+    if line
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|w| !w.is_empty())
+        .any(|w| parse_real(w).is_none())
+    {
+        return "text that is not numbers: this is not a WAMIT GDF file (a hull file is an STL, a GDF or a .hull.json)".to_string();
+    }
+    shown(line)
+}
+
 /// Read a WAMIT low-order GDF file into a welded triangle mesh (m, coordinates as given).
 ///
 /// Quadrilateral panels are split into two triangles along their first diagonal (vertex 1
@@ -104,7 +118,7 @@ pub fn read_gdf(name: &str, text: &str) -> Result<Mesh> {
             name,
             format!(
                 "line 2: expected `ULEN GRAV` (two positive numbers: length scale in m, gravity in m/s²), found {}",
-                shown(&toks.join(" "))
+                shown_line_2(&toks.join(" "))
             ),
         )
     };
