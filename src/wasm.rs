@@ -870,3 +870,164 @@ pub fn draw_roll_maxima(canvas_id: &str, r: JsValue, scale: Option<f64>) -> Resu
     crate::plot::sea_charts::draw_roll_maxima(&canvas_area(canvas_id)?, &v, &chart_style(scale))
         .map_err(js_error)
 }
+
+/// `seaFigures(scenario)`: the figures the page states under the sea-state fields, from the
+/// core rather than a copy of its formulas: for a spectrum its significant height Hs (m), peak
+/// period Tp (s; converted from Tz by the spectrum's moment ratio when Tz is given), peak
+/// frequency ωp = 2π/Tp (rad/s) and deep-water peak wave length λp = 2πg/ωp² (m) under the
+/// scenario's gravity; for explicit components the Hs = 4√m0 of the components (m) and the
+/// others null. The sea state's own errors (`sea_state.*`) otherwise.
+#[wasm_bindgen(js_name = seaFigures)]
+pub fn sea_figures(scenario: JsValue) -> Result<JsValue, JsValue> {
+    #[derive(serde::Serialize)]
+    struct SeaFigures {
+        hs_m: f64,
+        tp_s: Option<f64>,
+        omega_p_rad_s: Option<f64>,
+        lambda_p_m: Option<f64>,
+    }
+    let s = scenario_from(scenario)?;
+    let Some(sea) = s.sea_state.as_ref() else {
+        return Err(js_error("seaFigures: the scenario has no sea_state"));
+    };
+    let g = s.water.gravity_m_s2;
+    let out = match sea.spectrum().map_err(js_error)? {
+        Some(spectrum) => {
+            let wp = spectrum.peak_frequency();
+            SeaFigures {
+                hs_m: spectrum.hs(),
+                tp_s: Some(spectrum.tp()),
+                omega_p_rad_s: Some(wp),
+                lambda_p_m: Some(crate::waves::wavelength(wp, g)),
+            }
+        }
+        None => SeaFigures {
+            hs_m: sea.resolve(g).map_err(js_error)?.hs(),
+            tp_s: None,
+            omega_p_rad_s: None,
+            lambda_p_m: None,
+        },
+    };
+    to_js(&out)
+}
+
+/// `criteriaChart(criteria, fromDeg, toDeg, lever)`: the data of the criteria card's GZ
+/// chart, read on the core's own curve (the spline of `criteria::curve::RightingCurve`
+/// through the result's 1° free-surface corrected samples, as the rules read it) rather than
+/// an interpolation in the page. `criteria` is a `criteria()` result; the chart spans
+/// `fromDeg`..`toDeg` (deg; the curve is odd about upright). Returns, as [heel_deg, value]
+/// points: `curve` (GZ, m, every 0.5°); for the weather criterion `area_a` (lw2 above GZ, from
+/// the roll back φ0 − φ1 to the gust's intercept) and `area_b` (GZ above lw2, from that
+/// intercept to φ2), each closed along lw2; and `lever` (m, every 1° from upright or
+/// `fromDeg`), the heeling cause's lever table `lever` ({heel_deg, lever_m}, the
+/// `heeling()` output's `lever_curve`) by the core's table rule, when given.
+#[wasm_bindgen(js_name = criteriaChart)]
+pub fn criteria_chart(
+    criteria: JsValue,
+    from_deg: f64,
+    to_deg: f64,
+    lever: JsValue,
+) -> Result<JsValue, JsValue> {
+    use crate::criteria::curve::RightingCurve;
+    #[derive(serde::Deserialize)]
+    struct Weather {
+        lw2_m: f64,
+        phi0_deg: Option<f64>,
+        phi1_deg: Option<f64>,
+        roll_back_heel_deg: Option<f64>,
+        gust_intercept_deg: Option<f64>,
+        phi2_deg: f64,
+    }
+    #[derive(serde::Deserialize)]
+    struct Criteria {
+        curve: crate::criteria::CriteriaCurve,
+        weather: Option<Weather>,
+    }
+    #[derive(serde::Deserialize)]
+    struct Lever {
+        heel_deg: Vec<f64>,
+        lever_m: Vec<f64>,
+    }
+    #[derive(serde::Serialize)]
+    struct Chart {
+        curve: Vec<(f64, f64)>,
+        area_a: Vec<(f64, f64)>,
+        area_b: Vec<(f64, f64)>,
+        lever: Vec<(f64, f64)>,
+    }
+    let c: Criteria = serde_wasm_bindgen::from_value(criteria)
+        .map_err(|e| js_error(format!("criteriaChart: not a criteria result ({e})")))?;
+    let n = c.curve.heel_deg.len().min(c.curve.gz_m.len());
+    if n < 2 || !(from_deg.is_finite() && to_deg.is_finite() && to_deg > from_deg) {
+        return Err(js_error(
+            "criteriaChart: needs a curve of at least two points and fromDeg < toDeg",
+        ));
+    }
+    let heel: Vec<f64> = c.curve.heel_deg[..n].iter().map(|d| d.to_radians()).collect();
+    let rc = RightingCurve::from_samples(heel, c.curve.gz_m[..n].to_vec(), 0.0, None, None);
+    let top = rc.max_heel().to_degrees();
+    // GZ (m) at heel `deg` (deg), held at the curve's last sample beyond it.
+    let gz = |deg: f64| rc.gz(deg.clamp(-top, top).to_radians());
+    // Heels from `a` to `b` every `step` degrees, with both ends.
+    let between = |a: f64, b: f64, step: f64| {
+        let mut xs = vec![a];
+        let mut p = (a / step).floor() * step + step;
+        while p < b - 1e-9 {
+            xs.push(p);
+            p += step;
+        }
+        xs.push(b);
+        xs
+    };
+    let curve = between(from_deg, to_deg, 0.5)
+        .into_iter()
+        .map(|p| (p, gz(p)))
+        .collect();
+    let area = |a: Option<f64>, b: Option<f64>, lw2: f64| match (a, b) {
+        (Some(a), Some(b)) if b > a => {
+            let mut pts: Vec<(f64, f64)> = between(a, b, 0.5).into_iter().map(|p| (p, gz(p))).collect();
+            pts.push((b, lw2));
+            pts.push((a, lw2));
+            pts
+        }
+        _ => Vec::new(),
+    };
+    let (area_a, area_b) = match &c.weather {
+        Some(w) => {
+            let back = w.roll_back_heel_deg.or(match (w.phi0_deg, w.phi1_deg) {
+                (Some(p0), Some(p1)) => Some(p0 - p1),
+                _ => None,
+            });
+            (
+                area(back, w.gust_intercept_deg, w.lw2_m),
+                area(w.gust_intercept_deg, Some(w.phi2_deg), w.lw2_m),
+            )
+        }
+        None => (Vec::new(), Vec::new()),
+    };
+    let lever = if lever.is_undefined() || lever.is_null() {
+        Vec::new()
+    } else {
+        let l: Lever = serde_wasm_bindgen::from_value(lever)
+            .map_err(|e| js_error(format!("criteriaChart: not a lever curve ({e})")))?;
+        if l.heel_deg.is_empty() || l.lever_m.is_empty() {
+            Vec::new()
+        } else {
+            between(from_deg.max(0.0), to_deg, 1.0)
+                .into_iter()
+                .map(|p| {
+                    (
+                        p,
+                        crate::heeling_causes::table_lever(&l.heel_deg, &l.lever_m, p),
+                    )
+                })
+                .collect()
+        }
+    };
+    to_js(&Chart {
+        curve,
+        area_a,
+        area_b,
+        lever,
+    })
+}

@@ -48,12 +48,16 @@ function message(e) {
  * a decay record's caps).
  */
 export function setupAnalyses(ctx) {
-  const cap = ctx.limits.decay_csv;
-  let engine = null;
-  let fit = null;
-  const eng = () => (engine && !engine.dead ? engine : (engine = new Engine(ctx.module, 'analyses')));
+  setupTabs();
+  const a = analysisRunner(ctx);
+  setupGm(ctx, a);
+  setupSpectrum(ctx, a);
+  setupMathieu(ctx, a);
+  setupDecay(ctx, a);
+}
 
-  // ------------------------------------------------------------ tabs (WAI-ARIA tabs pattern)
+/** The tabs (the WAI-ARIA tabs pattern) and the charts' placeholders. */
+function setupTabs() {
   function select(i, focus = false) {
     TABS.forEach((t, k) => {
       const on = k === i;
@@ -80,7 +84,15 @@ export function setupAnalyses(ctx) {
     charts.draw(id, null, EMPTY[k]);
   }
 
-  // ------------------------------------------------------------ running one analysis
+}
+
+/**
+ * What every analysis shares: its worker, the case its result shows (marked stale when the
+ * form changes), running one (`run`) and the form's scenario for it (`scenarioFor`).
+ */
+function analysisRunner(ctx) {
+  let engine = null;
+  const eng = () => (engine && !engine.dead ? engine : (engine = new Engine(ctx.module, 'analyses')));
   const CANVAS = { gm: 'chart-gm-wave', spectrum: 'chart-spectrum', mathieu: 'chart-mathieu', decay: 'chart-decay' };
   const shownFor = new Map(); // analysis → the scenario (JSON) its result shows
 
@@ -147,7 +159,11 @@ export function setupAnalyses(ctx) {
     return f.scenario;
   }
 
-  // ------------------------------------------------------------ GM in waves
+  return { run, scenarioFor, markStale };
+}
+
+/** GM in waves against the crest position. */
+function setupGm(ctx, { run, scenarioFor }) {
   $('run-gm').addEventListener('click', () => {
     const scenario = scenarioFor('gm');
     if (!scenario) return;
@@ -166,7 +182,10 @@ export function setupAnalyses(ctx) {
     });
   });
 
-  // ------------------------------------------------------------ roll spectrum
+}
+
+/** The amplitude spectrum of the transient roll. */
+function setupSpectrum(ctx, { run, scenarioFor }) {
   $('run-spectrum').addEventListener('click', () => {
     const scenario = scenarioFor('spectrum');
     if (!scenario) return;
@@ -184,7 +203,10 @@ export function setupAnalyses(ctx) {
     });
   });
 
-  // ------------------------------------------------------------ Mathieu chart
+}
+
+/** The Ince–Strutt (Mathieu) chart with the ship's point. */
+function setupMathieu(ctx, { run, scenarioFor }) {
   $('run-mathieu').addEventListener('click', () => {
     const scenario = scenarioFor('mathieu');
     if (!scenario) return;
@@ -209,8 +231,12 @@ export function setupAnalyses(ctx) {
     });
   });
 
-  // ------------------------------------------------------------ roll-decay fit
+}
+
+/** The roll-decay fit of α and β: the record's box, the fit, its use in the form, a file. */
+function setupDecay(ctx, a) {
   const csv = $('decay-csv');
+  const cap = ctx.limits.decay_csv;
   const setCsvInvalid = (bad) => {
     if (bad) csv.setAttribute('aria-invalid', 'true');
     else csv.removeAttribute('aria-invalid');
@@ -223,6 +249,14 @@ export function setupAnalyses(ctx) {
       ? `This record is ${ctx.fmt(bytes / 1e6, 1)} MB: a decay record may be up to ${ctx.fmt(cap.bytes / 1e6, 1)} MB (${cap.why}); resample it (a decay test lasts 10–20 roll periods).`
       : null;
   };
+  const box = { csv, cap, setCsvInvalid, tooLarge };
+  wireDecayBox(box);
+  wireDecayFit(ctx, a, box);
+  wireDecayFile(ctx, box);
+}
+
+/** The record's box: a paste or an edit above the core's cap is refused. */
+function wireDecayBox({ csv, setCsvInvalid, tooLarge }) {
   // A paste is checked before the browser puts it into the box (laying out megabytes of
   // text in a textarea alone takes tens of seconds): above the cap it is refused whole.
   csv.addEventListener('paste', (e) => {
@@ -240,6 +274,11 @@ export function setupAnalyses(ctx) {
     $('decay-msg').textContent = why || '';
     setCsvInvalid(!!why);
   });
+}
+
+/** Fit α and β to the record (the core's decayFit) and offer them to the form. */
+function wireDecayFit(ctx, { run, markStale }, { csv, setCsvInvalid, tooLarge }) {
+  let fit = null;
   $('run-decay').addEventListener('click', async () => {
     const text = csv.value;
     const why = tooLarge(text);
@@ -282,6 +321,10 @@ export function setupAnalyses(ctx) {
     markStale();
     $('decay-status').textContent = `α = ${ctx.fmt(fit.alpha_per_s, 5)} 1/s and β = ${ctx.fmt(fit.beta_per_rad, 4)} 1/rad written into the damping fields of the form.`;
   });
+}
+
+/** A record from a CSV file, within the cap. */
+function wireDecayFile(ctx, { csv, cap, setCsvInvalid }) {
   const file = $('decay-file');
   $('decay-choose').addEventListener('click', () => file.click());
   file.addEventListener('change', async () => {

@@ -20,7 +20,7 @@ import {
   parseNumber, fmt, fmtIn, isMeshFile, setMeshStations, DEFAULT_MESH_STATIONS,
 } from './form.js';
 import { KNOT } from './units.js';
-import { coreErrors, setStatus, setMsg, showNotice, message } from './messages.js';
+import { coreErrors, setStatus, setMsg, showNotice, message, explain, setSchemaFields } from './messages.js';
 import { onChange, runSimulate, runSweep, cancel, probeHydro, warmUp, currentCase, autoRun } from './runs.js';
 import { EMPTY, drawRuns, drawSimCharts, numberBox, caseCaption } from './results.js';
 import { seriesCsv, sweepCsv, saveText } from './downloads.js';
@@ -44,15 +44,23 @@ function downloadSweepCsv() {
   saveText(sweepCsv(session.runs), 'text/csv', 'heelwave-sweeps.csv');
 }
 
+/**
+ * Every result the page shows, each with the scenario that made it: the statics of the form,
+ * the simulation, the sweeps (the last one's case), the probability and the roll statistics.
+ */
 function downloadJson() {
   const f = readForm();
-  const { statics, sim, simCase } = session;
+  const { statics, sim, simCase, probability: p, rollStats: rs, lastSweep } = session;
   const doc = {
     heelwave: hw.version(),
     scenario: linkScenario(f),
+    statics_scenario: statics ? session.staticsCase : null,
     hydrostatics: statics?.hydro ?? null, heeling: statics?.heeling ?? null, gz: statics?.gz ?? null,
     simulation: sim ? { scenario: linkScenario(simCase), result: sim } : null,
     sweeps: session.runs,
+    last_sweep: lastSweep ? { scenario: lastSweep.scenario, sweep: lastSweep.sweep, name: lastSweep.name } : null,
+    probability: p ? { scenario: p.scenario, options: p.options, result: p.result } : null,
+    roll_stats: rs ? { scenario: rs.scenario, options: rs.options, result: rs.result } : null,
   };
   saveText(JSON.stringify(doc, null, 1), 'application/json', 'heelwave-results.json');
 }
@@ -117,8 +125,9 @@ async function takeFile(file) {
     setStatus(`${f.name} loaded: computing its hydrostatics…`);
     onChange();
   } catch (e) {
-    setMsg('hull', message(e));
-    setStatus(`Hull file not loaded: ${message(e)}`, 'error');
+    const { text } = explain(message(e));
+    setMsg('hull', text, message(e));
+    setStatus(`Hull file not loaded: ${text}`, 'error');
   }
 }
 
@@ -204,6 +213,17 @@ function wire() {
     b.addEventListener('click', () => charts.downloadPng(b.dataset.canvas, b.dataset.name, captionOf(b.dataset.canvas)));
   }
 
+  wireHullFiles();
+  window.addEventListener('hashchange', onHashChange);
+  charts.watchResize(document.querySelector('.outputs'));
+  keepMessagesInView();
+  $('criteria-more').addEventListener('toggle', redrawCriteriaGz);
+  window.addEventListener('resize', redrawCriteriaGz);
+  watchLayout();
+}
+
+/** A hull file chosen or dropped on the ship's fieldset (a drop elsewhere does nothing). */
+function wireHullFiles() {
   const input = $('hull-file');
   $('choose-file').addEventListener('click', () => input.click());
   input.addEventListener('change', () => { takeFile(input.files[0]); input.value = ''; });
@@ -215,19 +235,17 @@ function wire() {
   // A file dropped elsewhere must not navigate away from the page.
   window.addEventListener('dragover', (e) => e.preventDefault());
   window.addEventListener('drop', (e) => e.preventDefault());
-  window.addEventListener('hashchange', () => {
-    const f = readForm();
-    if (location.hash === state.encode(linkScenario(f), f.ui, session.runs)) return;
-    const r = restore();
-    showNotice([...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })]);
-    showOptions();
-    if (r.runs) { session.runs = r.runs; state.saveRuns(session.runs); drawRuns(); }
-    onChange();
-  });
-  charts.watchResize(document.querySelector('.outputs'));
-  $('criteria-more').addEventListener('toggle', redrawCriteriaGz);
-  window.addEventListener('resize', redrawCriteriaGz);
-  watchLayout();
+}
+
+/** A link pasted into the address bar (or the history) loads its case. */
+function onHashChange() {
+  const f = readForm();
+  if (location.hash === state.encode(linkScenario(f), f.ui, session.runs)) return;
+  const r = restore();
+  showNotice([...r.notes, ...writeForm(r.scenario, r.ui, { onHullFile: setHullFile })]);
+  showOptions();
+  if (r.runs) { session.runs = r.runs; state.saveRuns(session.runs); drawRuns(); }
+  onChange();
 }
 
 // ---------------------------------------------------------------- help
@@ -266,18 +284,99 @@ function setupHelp() {
     const g = lookup(a.dataset.term);
     if (g) { a.href = `#${g.id}`; a.title = g.text; }
   }
-  // A link to a term (#g-…) opens the help first; the link itself never enters the URL
-  // (which holds the case).
+  // A link to a term (#g-…) opens its entry in place: a panel just under the field (after
+  // its message, which it never covers) or under the result it explains, with a way back;
+  // the link itself never enters the URL (which holds the case).
   document.addEventListener('click', (e) => {
     const a = e.target.closest?.('a[href^="#g-"]');
-    if (!a) return;
+    if (!a || a.closest('#term-pop')) return;
     e.preventDefault();
+    openTerm(a);
+  });
+  document.addEventListener('keydown', (e) => { if (e.key === 'Escape' && $('term-pop')) closeTerm(); });
+}
+
+/** The link whose term panel is open (focus goes back to it). */
+let termFrom = null;
+
+/** Open the glossary entry of link `a` in a panel beside what it explains. */
+function openTerm(a) {
+  const id = a.getAttribute('href').slice(1);
+  const g = TERMS.find(([term]) => termId(term) === id);
+  const reopen = $('term-pop')?.dataset.term === id && termFrom === a;
+  closeTerm({ focus: false });
+  if (!g || reopen) return;
+  const [term, text, model] = g;
+  const pop = document.createElement('aside');
+  pop.id = 'term-pop';
+  pop.className = 'term-pop';
+  pop.dataset.term = id;
+  pop.setAttribute('role', 'note');
+  pop.setAttribute('aria-label', `${term}: what it means`);
+  const h = document.createElement('strong'); h.textContent = term;
+  const p = document.createElement('p'); p.textContent = text;
+  const links = document.createElement('p');
+  links.className = 'term-links';
+  if (model) {
+    const m = document.createElement('a'); m.href = `model.html#${model}`; m.textContent = 'More in the model';
+    links.append(m, ' · ');
+  }
+  const all = document.createElement('a');
+  all.href = `#${id}`; all.textContent = 'All terms';
+  all.addEventListener('click', (e) => {
+    e.preventDefault();
+    closeTerm({ focus: false });
     $('help').open = true;
-    const entry = document.getElementById(a.getAttribute('href').slice(1));
+    const entry = document.getElementById(id);
     entry?.scrollIntoView({ block: 'center' });
     entry?.classList.add('flash');
     setTimeout(() => entry?.classList.remove('flash'), 1500);
   });
+  links.append(all);
+  const close = document.createElement('button');
+  close.type = 'button'; close.className = 'small'; close.textContent = 'Back';
+  close.setAttribute('aria-label', `Close “${term}” and go back`);
+  close.addEventListener('click', () => closeTerm());
+  pop.append(h, p, links, close);
+  // In the flow of the page, never over anything: at the end of a form field (under its
+  // message), else after the table, list or paragraph the link sits in.
+  const field = a.closest('.field');
+  if (field) field.append(pop);
+  else (a.closest('.table-wrap, table, dl, li, p, figure, section') ?? a.parentElement).after(pop);
+  termFrom = a;
+  a.setAttribute('aria-expanded', 'true');
+  pop.scrollIntoView({ block: 'nearest' });
+  close.focus({ preventScroll: true });
+}
+
+function closeTerm({ focus = true } = {}) {
+  $('term-pop')?.remove();
+  if (termFrom) {
+    termFrom.setAttribute('aria-expanded', 'false');
+    if (focus) termFrom.focus({ preventScroll: false });
+  }
+  if (!focus) return;
+  termFrom = null;
+}
+
+/**
+ * On a phone the run bar sticks to the bottom of the window: a field's message must not end
+ * under it. Keep the field being typed in (its message included) above the bar.
+ */
+function keepMessagesInView() {
+  const bar = $('run-bar');
+  const lift = () => {
+    const field = document.activeElement?.closest?.('.inputs .field');
+    if (!field) return;
+    const r = field.getBoundingClientRect();
+    const top = bar.getBoundingClientRect().top;
+    if (r.bottom <= top - 4 || field.contains(bar) || r.height > top) return;
+    field.style.scrollMarginBottom = `${window.innerHeight - top + 8}px`;
+    field.scrollIntoView({ block: 'nearest' });
+  };
+  for (const ev of ['focusin', 'input']) $('form').addEventListener(ev, () => requestAnimationFrame(lift));
+  // A message that appears later (the core's answer) lifts its field too.
+  new MutationObserver(() => requestAnimationFrame(lift)).observe($('form'), { subtree: true, childList: true, characterData: true });
 }
 
 // ---------------------------------------------------------------- start-up
@@ -295,6 +394,7 @@ async function main() {
   performance.mark('hw:module-ready');
   session.hw = hw;
   session.schema = buildSchema(hw.schema().fields);
+  setSchemaFields(session.schema.byPath);
   session.options = hw.optionDefaults();
   session.limits = hw.limits();
   setCommandSeas(hw.commandSeas());
@@ -343,7 +443,7 @@ async function main() {
     }),
     drawRuns,
     () => { if (!session.sim) drawSimCharts(); },
-    () => { if (!session.statics) charts.draw('chart-gz', null, EMPTY.gz); },
+    () => { if (!session.statics && !session.staticsVoid) charts.draw('chart-gz', null, EMPTY.gz); },
   ];
   for (const step of steps) {
     await new Promise((resolve) => { setTimeout(resolve, 0); });

@@ -3,6 +3,7 @@
 // are sharp on 2× screens and readable on phones. The last data of each chart is kept to
 // redraw it when the layout changes size.
 import * as hw from './pkg/heelwave.js';
+import { saveBlob } from './downloads.js';
 
 const last = new Map();
 
@@ -60,6 +61,8 @@ export function draw(id, data, empty) {
   last.set(id, { data, empty });
   const canvas = document.getElementById(id);
   if (!canvas) return;
+  // What the chart says when it shows no data (also for readers and tests): its placeholder.
+  if (data) delete canvas.dataset.empty; else canvas.dataset.empty = empty;
   const scale = fit(canvas);
   if (scale === null) return; // hidden: drawn when shown
   if (!data) { placeholder(canvas, empty, scale); return; }
@@ -150,13 +153,3 @@ function wrap(ctx, text, width) {
   return [first, second.length < words.slice(i).join(' ').length ? `${second}…` : second];
 }
 
-export function saveBlob(blob, filename) {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = filename;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10000);
-}

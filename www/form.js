@@ -100,18 +100,11 @@ export function parseNumber(raw) {
 }
 
 /**
- * The form as {scenario, ui, errors, positions, …}: the scenario of interface.md, the page's
- * choices, [input id, message] for what cannot be read or is outside the core's range, and
- * the sweep's crest positions (from the core's crestPositions).
+ * The number reader of the form: `num(id, path, opts)` reads input `id`, checked against the
+ * core's field `path`; `to`/`unit` convert the field's range into the unit typed (a period
+ * for ω, knots for m/s, …); what cannot be read or is out of range goes onto `errors`.
  */
-export function readForm() {
-  const errors = [];
-  const g = gravity();
-  const W = waves();
-  /**
-   * The number in input `id`, checked against the core's field `path`; `to`/`unit` convert
-   * the field's range into the unit typed (a period for ω, knots for m/s, …).
-   */
+function numberReader(errors) {
   const num = (id, path, { optional = false, to = null, unit = null, from = null } = {}) => {
     const raw = $(id).value;
     const v = parseNumber(raw);
@@ -133,10 +126,30 @@ export function readForm() {
     return v;
   };
   const own = (id, path) => (isAuto(id) ? null : num(id, path, { optional: true }));
+  return { num, own };
+}
+
+/**
+ * The form as {scenario, ui, errors, positions, …}: the scenario of interface.md, the page's
+ * choices, [input id, message] for what cannot be read or is outside the core's range, and
+ * the sweep's crest positions (from the core's crestPositions).
+ */
+export function readForm() {
+  const errors = [];
+  const { num, own } = numberReader(errors);
   const s = structuredClone(session.base);
   const u = structuredClone(session.ui);
-  const set = (path, v) => setAt(s, path, v);
+  const r = { errors, num, own, s, u, g: gravity(), W: waves(), set: (path, v) => setAt(s, path, v) };
+  const { hullChoice, file } = readShip(r);
+  readSeaOrWave(r);
+  readSpeed(r);
+  const { momentDisplacement, provisional } = readMoment(r);
+  const positions = readRun(r, hullChoice, file);
+  return { scenario: s, ui: u, errors, positions, momentDisplacement, provisional };
+}
 
+/** The hull, its mesh and the loading. */
+function readShip({ num, own, u, set }) {
   const hullChoice = $('hull').value;
   const file = hullChoice === FILE_OPTION && session.loadedFile;
   set('hull', file ? session.loadedFile.name : hullChoice);
@@ -159,6 +172,11 @@ export function readForm() {
   set('damping.alpha_per_s', own('alpha', 'damping.alpha_per_s'));
   set('damping.beta_per_rad', own('beta', 'damping.beta_per_rad'));
 
+  return { hullChoice, file };
+}
+
+/** Still water, a regular wave or a sea state. */
+function readSeaOrWave({ s, u, num, errors, g, W }) {
   const sea = radio('sea');
   if (sea !== 'irregular') s.sea_state = null;
   if (sea === 'still') {
@@ -186,6 +204,10 @@ export function readForm() {
     s.wave = wave;
   }
 
+}
+
+/** The ship speed, typed in m/s or knots (one message for the two boxes). */
+function readSpeed({ u, num, errors, set }) {
   const speedField = 'speed_m_s';
   const ms = u.speedBy === 'kn' ? null : num('speed-ms', speedField);
   const kn = u.speedBy === 'kn'
@@ -197,6 +219,10 @@ export function readForm() {
   }
   set('speed_m_s', u.speedBy === 'kn' ? (kn !== null ? kn * KNOT : 0) : (ms ?? 0));
 
+}
+
+/** The heeling moment: a dynamic angle, a lever, a moment (kN·m) or a cause. */
+function readMoment({ s, u, num, g, set }) {
   u.momentBy = $('moment-by').value;
   const defaults = session.schema.defaults;
   // A moment in kN·m needs the displacement: the one typed, else that of the statics when
@@ -238,8 +264,13 @@ export function readForm() {
     }
     momentDisplacement = disp;
   }
+  return { momentDisplacement, provisional };
+}
+
+/** The run's length, start, hydrodynamics, the officer's fields and the sweep; the crest positions. */
+function readRun({ s, u, num, errors, set }, hullChoice, file) {
   set('duration_s', num('duration', 'duration_s') ?? session.base.duration_s);
-  set('initial_heel_deg', num('heel0', 'initial_heel_deg') ?? defaults.initial_heel_deg);
+  set('initial_heel_deg', num('heel0', 'initial_heel_deg') ?? session.schema.defaults.initial_heel_deg);
   set('hydrodynamics', $('hydro').value);
   set('radiation', $('radiation').value);
   readOfficer(s, num, { hullChoice, by: u.momentBy, file });
@@ -253,7 +284,7 @@ export function readForm() {
   };
   const positions = crestPositionsOf(u.sweep, errors);
   u.motions = $('show-motions').checked;
-  return { scenario: s, ui: u, errors, positions, momentDisplacement, provisional };
+  return positions;
 }
 
 /**
@@ -328,12 +359,25 @@ export function setLoadedFile(file) {
 /** Write a scenario and the page's choices into the form; returns notes for the user. */
 export function writeForm(s, u, { onHullFile } = {}) {
   const D = session.defaultUi;
-  const defaults = session.schema.defaults;
   const ui = { ...structuredClone(D), ...structuredClone(u || {}) };
   ui.sweep = { ...D.sweep, ...(u?.sweep || {}) };
   session.ui = ui;
   session.base = structuredClone(s);
-  // Hull: a built-in, or the file this browser kept, or back to the default with a message.
+  const notes = writeHull(s, ui, onHullFile);
+  writeLoading(s, ui);
+  writeSeaOrWave(s, ui);
+  setVal('speed-ms', s.speed_m_s);
+  $('speed-kn').value = fmtIn(Number(((s.speed_m_s || 0) / KNOT).toFixed(3)));
+  ui.speedBy = 'ms';
+  writeMoment(s, ui);
+  writeRun(s, ui);
+  updateVisibility();
+  return notes;
+}
+
+/** The hull: a built-in, or the file this browser kept, or back to the default with a note. */
+function writeHull(s, ui, onHullFile) {
+  const defaults = session.schema.defaults;
   const hull = $('hull');
   const notes = [];
   if (s.hull === DIMENSIONS || session.hw.builtinHulls().includes(s.hull)) {
@@ -356,6 +400,11 @@ export function writeForm(s, u, { onHullFile } = {}) {
   $('mesh').value = s.mesh || defaults.mesh;
   setMeshStations(s.mesh_stations ?? null);
 
+  return notes;
+}
+
+/** The loading: what is given, or blank for the hull's own. */
+function writeLoading(s, ui) {
   const L = s.loading || {};
   ui.loadBy = L.displacement_t == null && L.draft_m != null ? 'draft' : 'displacement';
   setRadio('load-by', ui.loadBy);
@@ -365,6 +414,10 @@ export function writeForm(s, u, { onHullFile } = {}) {
   own('kg', L.kg_m); own('lcg', L.lcg_m); own('kxx', L.kxx_m); own('kyy', L.kyy_m);
   own('alpha', s.damping?.alpha_per_s); own('beta', s.damping?.beta_per_rad);
 
+}
+
+/** Still water, a regular wave (as ω, period or length typed) or a sea state, and the heading. */
+function writeSeaOrWave(s, ui) {
   const w = s.wave;
   setRadio('sea', s.sea_state ? 'irregular' : w ? 'wave' : 'still');
   writeSea(s.sea_state);
@@ -385,10 +438,11 @@ export function writeForm(s, u, { onHullFile } = {}) {
   const heading = s.sea_state && !w ? (s.sea_state.heading_deg ?? 180) : wave.heading_deg;
   setRadio('heading', Math.cos((heading * Math.PI) / 180) < 0 ? 180 : 0);
 
-  setVal('speed-ms', s.speed_m_s);
-  $('speed-kn').value = fmtIn(Number(((s.speed_m_s || 0) / KNOT).toFixed(3)));
-  ui.speedBy = 'ms';
+}
 
+/** The heeling moment and its shape: the way it was given (study mode, lever, moment or cause). */
+function writeMoment(s, ui) {
+  const defaults = session.schema.defaults;
   const h = s.heeling || {};
   if (h.lever_m != null) {
     if (ui.momentBy === 'moment' && ui.moment_kn_m != null) {
@@ -416,6 +470,11 @@ export function writeForm(s, u, { onHullFile } = {}) {
   setRadio('shape', h.shape || defaults.heeling.shape);
   setVal('pulse', h.pulse_roll_periods ?? defaults.heeling.pulse_roll_periods);
   setVal('crest', h.crest_position ?? defaults.heeling.crest_position);
+}
+
+/** The run's length and start, the hydrodynamics and the sweep. */
+function writeRun(s, ui) {
+  const defaults = session.schema.defaults;
   setVal('duration', s.duration_s ?? defaults.duration_s);
   setVal('heel0', s.initial_heel_deg ?? defaults.initial_heel_deg);
   const hydro = $('hydro');
@@ -430,8 +489,6 @@ export function writeForm(s, u, { onHullFile } = {}) {
   setVal('sweep-from', ui.sweep.from); setVal('sweep-to', ui.sweep.to); setVal('sweep-step', ui.sweep.step);
   $('sweep-full').checked = !!ui.sweep.full;
   $('show-motions').checked = !!ui.motions;
-  updateVisibility();
-  return notes;
 }
 
 export function updateVisibility() {
@@ -474,7 +531,7 @@ export function updateInfo(f) {
     const steep = H / lambda;
     $('height-info').textContent = `H = ${fmt(H, 2)} m · H/λ = ${fmt(steep, 4)}${steep > 0 ? ` = 1/${fmt(1 / steep, 1)}` : ''}`;
   }
-  seaInfo(s.sea_state, fmt);
+  seaInfo(s, fmt);
   const lpp = statics?.outline?.lpp_m;
   $('speed-info').textContent = lpp
     ? `Froude number V/√(g Lpp) = ${fmt(s.speed_m_s / Math.sqrt(g * lpp), 3)}` : '';

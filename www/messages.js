@@ -5,7 +5,9 @@
 // `inputOf` is pure (tests/js/messages.test.mjs); the rest writes to the page, only ever
 // through textContent.
 
-import { fieldId } from './officer.js';
+import { fieldId, LABELS } from './officer.js';
+import { SEA_LABELS } from './sea.js';
+import { rangeText } from './schema.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -109,6 +111,139 @@ const PLAIN = [
 ];
 
 /**
+ * Every scenario field and command option a core message can name, in the form's words (the
+ * officer's and the sea's fields take their form labels). tests/js/messages.test.mjs holds
+ * it to the core's schema and to every field and option the core's sources name in an error.
+ */
+export const WORDS = {
+  ...LABELS, ...SEA_LABELS,
+  hull: 'Hull', mesh: 'Panel density', mesh_stations: 'Time-domain mesh', hull_spec: 'Hull from dimensions',
+  'hull_spec.displacement_t': 'Displacement of the hull from dimensions', 'hull_spec.density_kg_m3': 'Water density of the hull from dimensions',
+  loading: 'Loading', 'loading.displacement_t': 'Displacement Δ', 'loading.draft_m': 'Draft T', 'loading.kg_m': 'KG',
+  'loading.lcg_m': 'LCG', 'loading.kxx_m': 'Roll radius of gyration kxx', 'loading.kyy_m': 'Pitch radius of gyration kyy',
+  water: 'Water', 'water.density_kg_m3': 'Water density', 'water.gravity_m_s2': 'Gravity',
+  damping: 'Roll damping', 'damping.alpha_per_s': 'Roll damping α', 'damping.beta_per_rad': 'Roll damping β',
+  wave: 'Wave', 'wave.omega_rad_s': 'Wave frequency ω', 'wave.height_m': 'Wave height H', 'wave.steepness': 'Wave steepness H/λ',
+  'wave.heading_deg': 'Heading', sea_state: 'Sea state', 'sea_state.heading_deg': 'Heading',
+  'sea_state.components[].amplitude_m': 'Amplitude of a component', 'sea_state.components[].omega_rad_s': 'Frequency of a component',
+  'sea_state.components[].phase_deg': 'Phase of a component',
+  speed_m_s: 'Ship speed V', heeling: 'Heeling moment', 'heeling.lever_m': 'Heeling lever',
+  'heeling.target_dynamic_angle_deg': 'Dynamic angle of the study mode', 'heeling.shape': 'Moment shape',
+  'heeling.crest_position': 'Crest position at the onset', 'heeling.pulse_roll_periods': 'Pulse length',
+  'heeling.phase_at_g_deg': 'Wave phase at G at the onset', 'heeling.cause': 'Heeling cause', 'heeling.cause.kind': 'Heeling cause',
+  hydrodynamics: 'Radiation and diffraction', radiation: 'Radiation forces', duration_s: 'Run length after the onset',
+  initial_heel_deg: 'Initial heel', solver: 'Solver', 'solver.rtol': 'Solver tolerance (relative)', 'solver.atol': 'Solver tolerance (absolute)',
+  'criteria.underwater_lateral_centre_depth_m': 'Depth of the underwater lateral centre', 'criteria.sharp_bilge': 'Sharp bilge',
+  'criteria.full_load_draught_m': 'Full-load draught', 'criteria.crowding_mass_per_person_kg': 'Mass of a passenger',
+  'criteria.second_generation': 'Second-generation criteria', 'criteria.free_surface_moment_t_m': 'Free-surface moment',
+  // Fields of the sea state and of its components named without their group.
+  hs_m: 'Significant wave height Hs', tp_s: 'Peak period Tp', tz_s: 'Zero-upcrossing period Tz', gamma: 'Peak enhancement γ',
+  omega_min_rad_s: 'Lowest frequency', omega_max_rad_s: 'Highest frequency', heading_deg: 'Heading', components: 'Wave components',
+  amplitude_m: 'Amplitude of a component', phase_deg: 'Phase of a component', omega_rad_s: 'Wave frequency ω', alpha_per_s: 'Roll damping α',
+  // The commands' options (the Analyses' and the sweep's boxes).
+  crest: 'Crest positions', 'crest.from': 'Sweep from', 'crest.to': 'Sweep to', 'crest.step': 'Sweep step', crest_position: 'Crest position',
+  positions: 'Crest positions', omega: 'Frequencies', 'omega.from': 'Lowest frequency', 'omega.to': 'Highest frequency',
+  'omega.step': 'Frequency step', frequencies: 'Frequencies', speed: 'Ship speed', heel_max_deg: 'Largest heel of the GZ curve',
+  heel_step_deg: 'Heel step of the GZ curve', epsilon: 'Damping of the Mathieu chart ε', tongue: 'Instability tongue', segment: 'Part of the record',
+  decay: 'Decay record', decay_csv: 'Decay record', record: 'Record', record_s: 'Record of each realisation', samples: 'Samples',
+  maxima: 'Roll maxima', onsets: 'Onsets a realisation', seeds: 'Realisations', confidence: 'Confidence of the intervals',
+  thresholds_deg: 'Thresholds', parts: 'Parts of the run', part: 'Part of the run', 'part.index': 'Part of the run', 'part.count': 'Parts of the run',
+  max_sections: 'Sections of the time-domain mesh', coefficients: 'Coefficients', 'crane.weight_t': 'Weight', command: 'Command', options: 'Options',
+  '--work-limit': 'Work limit', '--seeds': 'Realisations', '--record': 'Record of each realisation', '--csv': 'Decay record', '--crest': 'Crest positions',
+};
+
+/** Units of the schema's fields as the form writes them. */
+const UNIT_WORDS = { deg: '°', 'x/Lpp': '× Lpp', '-': '' };
+
+/** The schema's fields by path, for the ranges (app.js sets it from the core's schema). */
+let SCHEMA = null;
+export function setSchemaFields(byPath) { SCHEMA = byPath; }
+
+const escapeRe = (t) => t.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+/** Every name a core message may carry, longest first (so `wave.height_m` goes before `wave`). */
+const NAMES = Object.keys(WORDS).sort((a, b) => b.length - a.length);
+const NAME_RE = new RegExp(`(?<![\\w.-])(${NAMES.map(escapeRe).join('|')})(?![\\w])`, 'g');
+
+/** Words inside a sentence: a label's first letter in lower case, unless it is a symbol (KG, Hs, Δ). */
+const inner = (w) => (/^[A-Z][a-z]/.test(w) && !/^[A-Z][a-z]?( |$)/.test(w) ? w.charAt(0).toLowerCase() + w.slice(1) : w);
+
+/** A field or option in words (its last part's words, or the name with its underscores as spaces). */
+export function wordsOf(name) {
+  const n = name.replace(/\[\d+\]/g, '[]').trim();
+  if (WORDS[n]) return WORDS[n];
+  const paren = /\(([^)]+)\)/.exec(n);
+  if (paren && WORDS[paren[1]]) return WORDS[paren[1]];
+  const last = n.replace(/^-+/, '').split('.').pop();
+  return WORDS[last] ?? last.replace(/_(m|s|t|deg|kg|rad|m2|m3)\b/g, '').replace(/[_-]+/g, ' ');
+}
+
+/** Text of the core with its field and option names, flags and backticks in the form's words. */
+export function plainNames(text) {
+  return String(text)
+    .replace(/`([^`]*)`/g, (m, q) => (WORDS[q.replace(/\[\d+\]/g, '[]')] ? inner(wordsOf(q)) : q))
+    .replace(/\b(sea_state\.components)\[\d+\]\.(\w+)/g, (m, a, b) => WORDS[`${a}[].${b}`] ?? wordsOf(b))
+    .replace(NAME_RE, (m) => inner(wordsOf(m)))
+    .replace(/ in the scenario\b/g, ' in the form')
+    .replace(/(^|\s)--([a-z][a-z-]*)/g, (m, sp, o) => `${sp}${wordsOf(o.replace(/-/g, '_'))}`)
+    .replace(/\b[a-z]+(?:_[a-z0-9]+)+\b/g, (m) => m.replace(/_(m|s|t|deg|kg|rad|m2|m3|per)\b/g, '').replace(/_/g, ' '))
+    .replace(/`/g, '');
+}
+
+/**
+ * A range the core states ("must be between 0 and 10 rad/s", "must be positive and at most
+ * 30") in the page's words from the schema's bounds when the field is the schema's ("above 0
+ * and at most 10 rad/s"), else said plainly from the text.
+ */
+export function plainRange(reason, path = null) {
+  const f = path && SCHEMA?.get(path.replace(/\[\d+\]/g, '[]'));
+  const isRange = /^must be (between|positive and at most|at least|at most) [-\d.e]+/.test(reason);
+  if (f && isRange && (f.min || f.max)) return `must be ${rangeText(f, UNIT_WORDS[f.unit] ?? f.unit)}`;
+  return reason
+    .replace(/must be between ([-\d.e]+) and ([-\d.e]+)(.*?) \(exclusive\)/, 'must be above $1 and below $2$3')
+    .replace(/must be positive and at most/, 'must be above 0 and at most')
+    .replace(/must be between ([-\d.e]+) and ([-\d.e]+)/, 'must be at least $1 and at most $2')
+    .replace(/must be in \(([-\d.e]+), ([-\d.e]+)\]/, 'must be above $1 and at most $2')
+    .replace(/must be in \[([-\d.e]+), ([-\d.e]+)\]/, 'must be at least $1 and at most $2')
+    .replace(/must be in \(([-\d.e]+), ([-\d.e]+)\)/, 'must be above $1 and below $2')
+    .replace(/must be in \[([-\d.e]+), ([-\d.e]+)\)/, 'must be at least $1 and below $2')
+    .replace(/must be finite and > 0/, 'must be a number above 0')
+    .replace(/must be finite and >= ?0/, 'must be a number, 0 or more')
+    .replace(/must be finite and <= ?([-\d.e]+)/, 'must be a number of at most $1')
+    .replace(/must be > ?0\b/, 'must be above 0');
+}
+
+/** The value of a message with the field's unit, as the form writes numbers. */
+function valueText(value, path) {
+  const f = path && SCHEMA?.get(path.replace(/\[\d+\]/g, '[]'));
+  const v = Number(value);
+  if (/^[[{]/.test(value.trim())) return '';
+  if (!Number.isFinite(v) || value.trim() === '') return ` “${value}”`;
+  const unit = f ? (UNIT_WORDS[f.unit] ?? f.unit) : '';
+  const shown = v.toLocaleString('en-GB', { maximumSignificantDigits: 6 }).replace('-', '−');
+  return ` ${shown}${unit ? (unit === '°' ? '°' : ` ${unit}`) : ''}`;
+}
+
+/** Any core message in the page's words (the fallback of `explain`): no field path, option or backtick. */
+export function plainMessage(msg) {
+  let m = /^scenario field `([^`]+)` = (.*?): (.*)$/s.exec(msg);
+  if (m) {
+    const [, path, value, reason] = m;
+    const what = value === 'null' ? wordsOf(path) : `${wordsOf(path)}${valueText(value, path)}`;
+    return `${what}: ${plainNames(plainRange(reason, path))}`;
+  }
+  m = /^option `([^`]+)` = (.*?): (.*)$/s.exec(msg);
+  if (m) {
+    const [, option, value, reason] = m;
+    const path = /\(([^)]+)\)/.exec(option)?.[1] ?? null;
+    return `${wordsOf(option)}${valueText(value, path)}: ${plainNames(plainRange(reason, path))}`;
+  }
+  m = /^scenario: (.*)$/s.exec(msg);
+  if (m) return `The case could not be read: ${plainNames(m[1])}`;
+  const text = plainNames(msg);
+  return text.charAt(0).toUpperCase() + text.slice(1);
+}
+
+/**
  * A core error in the page's words: {id, text, precise} — the input it is about (or null),
  * a sentence for a student with the limit and the fix, and the core's own message (kept for
  * the curious and for scripts, shown as the message's tooltip).
@@ -118,7 +253,7 @@ export function explain(msg) {
     const m = re.exec(msg);
     if (m) return { id: typeof id === 'function' ? id(m) : id, text: say(m), precise: msg };
   }
-  return { id: inputOf(msg), text: msg, precise: msg };
+  return { id: inputOf(msg), text: plainMessage(msg), precise: msg };
 }
 
 export function message(e) {
@@ -137,7 +272,9 @@ export function showNotice(lines) {
   if (!lines.length) { n.hidden = true; return; }
   for (const line of lines) {
     const p = document.createElement('p');
-    p.textContent = line;
+    // A link's or a stored case's notes name the fields they dropped: in the form's words.
+    const text = plainNames(line);
+    p.textContent = text.charAt(0).toUpperCase() + text.slice(1);
     n.append(p);
   }
   const close = document.createElement('button');

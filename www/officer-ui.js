@@ -6,7 +6,7 @@ import { session } from './session.js';
 import { setAt } from './schema.js';
 import { schemaField, schemaSpec } from './field-ui.js';
 import {
-  fieldId, LABELS, HINTS, FORM_LABELS, GROUPS, CAUSE_OPTIONS, causeFields, isCause, verdictOf, weatherGeometry,
+  fieldId, LABELS, HINTS, FORM_LABELS, GROUPS, CAUSE_OPTIONS, causeFields, isCause, verdictOf,
 } from './officer.js';
 
 const $ = (id) => document.getElementById(id);
@@ -157,15 +157,19 @@ const fmtN = (v, d) => (v === null || v === undefined || !Number.isFinite(v) ? '
   : v.toLocaleString('en-GB', { minimumFractionDigits: d, maximumFractionDigits: d }));
 const digitsOf = (unit) => (unit === 'deg' ? 1 : unit === 'm·rad' ? 4 : 3);
 
-/** Show the criteria result `c` (null: being computed; error text: could not be checked). */
-export function showCriteria(c, { error = null, stale = false } = {}) {
+/**
+ * Show the criteria result `c` (null: being computed; `error`: the core could not check them;
+ * `notRun`: why they were not asked for, ending the "Checking…" state).
+ */
+export function showCriteria(c, { error = null, stale = false, notRun = null } = {}) {
   const card = $('criteria-card');
   card.hidden = false;
   const verdict = $('criteria-verdict');
   const body = $('criteria-rows');
-  if (error) {
+  if (error || notRun) {
     verdict.className = 'verdict-line warn';
-    verdict.textContent = `The criteria could not be checked: ${error}`;
+    verdict.textContent = error ? `The criteria could not be checked: ${error}` : `The criteria were not checked, because ${notRun}`;
+    delete card.dataset.allPass;
     body.replaceChildren();
     $('criteria-facts').replaceChildren();
     drawCriteriaGz(null);
@@ -237,6 +241,96 @@ export function showCriteria(c, { error = null, stale = false } = {}) {
 
 let lastChart = null;
 
+/**
+ * The chart's frame of a criteria result `c`: the heel range (from the roll back φ0 − φ1 when
+ * below upright, to a little past the vanishing angle, at least 50°: area b may run to it),
+ * and the core's data of it (`criteriaChart`: the GZ curve on the core's spline, the areas
+ * a and b, the cause's lever by the core's table rule), and the lever range.
+ */
+function chartData(c) {
+  const w = c.weather;
+  const rollBack = w ? (w.roll_back_heel_deg ?? (w.phi0_deg != null && w.phi1_deg != null ? w.phi0_deg - w.phi1_deg : null)) : null;
+  const xmin = Math.min(0, rollBack != null ? Math.floor(rollBack / 10) * 10 : 0);
+  const vanish = c.vanishing_angle_deg ?? 80;
+  const xmax = Math.min(90, Math.max(50, Math.ceil((vanish + 5) / 10) * 10));
+  const lever = c.causeLever && c.causeLever.lever_m.every(Number.isFinite) ? c.causeLever : null;
+  const d = session.hw.criteriaChart(c, xmin, xmax, lever);
+  const gz = d.curve.map(([, g]) => g);
+  let ymax = Math.max(...gz, w ? w.lw2_m : 0) * 1.15;
+  // Below zero only as far as the curve's maximum above it: the areas are what matters.
+  let ymin = Math.max(Math.min(0, ...gz) * 1.15, -ymax);
+  if (!(ymax > ymin)) { ymax = 1; ymin = -1; }
+  return { ...d, xmin, xmax, ymin, ymax, rollBack };
+}
+
+/** The grid, the axes and their labels. */
+function drawAxes(ctx, { xmin, xmax, ymin, ymax }, X, Y, box) {
+  const { L, R, T, B, W, H } = box;
+  ctx.strokeStyle = '#dde3e8'; ctx.lineWidth = 1; ctx.font = '11px sans-serif'; ctx.fillStyle = '#33414d';
+  ctx.textAlign = 'center'; ctx.textBaseline = 'top';
+  for (let p = xmin; p <= xmax; p += 10) { ctx.beginPath(); ctx.moveTo(X(p), T); ctx.lineTo(X(p), H - B); ctx.stroke(); ctx.fillText(`${p}°`, X(p), H - B + 4); }
+  const ystep = niceStep((ymax - ymin) / 5);
+  ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
+  for (let g = Math.ceil(ymin / ystep) * ystep; g <= ymax; g += ystep) { ctx.beginPath(); ctx.moveTo(L, Y(g)); ctx.lineTo(W - R, Y(g)); ctx.stroke(); ctx.fillText(g.toFixed(2), L - 4, Y(g)); }
+  ctx.strokeStyle = '#56646f'; ctx.beginPath(); ctx.moveTo(L, Y(0)); ctx.lineTo(W - R, Y(0)); ctx.stroke();
+  ctx.save(); ctx.translate(12, (T + H - B) / 2); ctx.rotate(-Math.PI / 2); ctx.textAlign = 'center'; ctx.fillText('GZ (m), free-surface corrected', 0, 0); ctx.restore();
+}
+
+/** A polyline of [heel, value] points, clipped to the plot. */
+function polyline(ctx, pts, X, Y, box, style) {
+  ctx.save(); ctx.beginPath(); ctx.rect(box.L, box.T, box.W - box.L - box.R, box.H - box.T - box.B); ctx.clip();
+  ctx.strokeStyle = style.color; ctx.lineWidth = style.width; ctx.setLineDash(style.dash ?? []); ctx.beginPath();
+  pts.forEach(([p, g], i) => (i ? ctx.lineTo(X(p), Y(g)) : ctx.moveTo(X(p), Y(g))));
+  ctx.stroke(); ctx.setLineDash([]); ctx.restore();
+}
+
+/** Areas a and b, the GZ curve and the cause's lever; pushes the marks drawn. */
+function drawCurves(ctx, d, X, Y, box, marks) {
+  const fillPoly = (pts, color) => {
+    if (!pts.length) return;
+    ctx.beginPath(); pts.forEach(([p, g], i) => (i ? ctx.lineTo(X(p), Y(g)) : ctx.moveTo(X(p), Y(g)))); ctx.closePath();
+    ctx.fillStyle = color; ctx.fill();
+  };
+  fillPoly(d.area_a, 'rgba(200, 60, 40, 0.35)');
+  fillPoly(d.area_b, 'rgba(40, 120, 200, 0.35)');
+  label(ctx, 'a', centroid(d.area_a), X, Y); label(ctx, 'b', centroid(d.area_b), X, Y);
+  if (d.area_a.length) marks.push('area-a');
+  if (d.area_b.length) marks.push('area-b');
+  polyline(ctx, d.curve, X, Y, box, { color: '#0b3954', width: 2 });
+  if (!d.lever.length) return;
+  const ls = d.lever.map(([, l]) => l);
+  const varies = Math.max(...ls) - Math.min(...ls) > 1e-4;
+  polyline(ctx, d.lever, X, Y, box, { color: '#1b7f3b', width: 1.8, dash: [7, 4] });
+  const [p0, l0] = d.lever[0];
+  ctx.fillStyle = '#1b7f3b'; ctx.font = '11px sans-serif'; ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
+  ctx.fillText(varies ? 'heeling lever l(φ)' : 'heeling lever', X(p0) + 4, Y(l0) - 2);
+  marks.push('cause-lever');
+}
+
+/** lw1, lw2 and the vertical marks (30°, 40°, φf, φ0, φ0 − φ1, φ2); pushes the marks drawn. */
+function drawMarks(ctx, c, d, X, Y, box, marks) {
+  const w = c.weather;
+  if (w) {
+    hline(ctx, w.lw1_m, '#b35c00', 'lw1', X, Y, d.xmin, d.xmax); hline(ctx, w.lw2_m, '#b3002d', 'lw2', X, Y, d.xmin, d.xmax);
+    marks.push('lw1', 'lw2');
+  }
+  const vmark = (p, text, color, key) => {
+    if (p == null || !Number.isFinite(p) || p < d.xmin || p > d.xmax) return;
+    ctx.strokeStyle = color; ctx.setLineDash([4, 3]); ctx.lineWidth = 1.2;
+    ctx.beginPath(); ctx.moveTo(X(p), box.T); ctx.lineTo(X(p), box.H - box.B); ctx.stroke(); ctx.setLineDash([]);
+    ctx.fillStyle = color; ctx.textAlign = 'left'; ctx.textBaseline = 'top'; ctx.font = '11px sans-serif';
+    ctx.fillText(text, X(p) + 2, box.T + 2 + 12 * (marks.length % 3));
+    marks.push(key);
+  };
+  vmark(30, '30°', '#56646f', '30'); vmark(40, '40°', '#56646f', '40');
+  vmark(c.downflooding_angle_deg, 'φf', '#7a1fa2', 'phif');
+  if (w) {
+    vmark(w.phi0_deg, 'φ0', '#b35c00', 'phi0');
+    vmark(d.rollBack, 'φ0−φ1', '#b3002d', 'phi1');
+    vmark(w.phi2_deg, 'φ2', '#1f5fa2', 'phi2');
+  }
+}
+
 /** The GZ curve the verdicts were read on, with area a and b, lw1, lw2, φ0, φ1, φ2, 30°, 40°. */
 export function drawCriteriaGz(c) {
   lastChart = c;
@@ -248,114 +342,24 @@ export function drawCriteriaGz(c) {
   canvas.height = Math.round(r.height * dpr);
   const ctx = canvas.getContext('2d');
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  const W = r.width;
-  const H = r.height;
-  ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, W, H);
+  const box = { L: 56, R: 12, T: 14, B: 34, W: r.width, H: r.height };
+  ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, box.W, box.H);
   const marks = [];
   canvas.dataset.marks = '';
   if (!c?.curve) {
     ctx.fillStyle = '#56646f'; ctx.font = '14px sans-serif'; ctx.textAlign = 'center';
-    ctx.fillText('The criteria’s GZ curve appears here.', W / 2, H / 2);
+    ctx.fillText('The criteria’s GZ curve appears here.', box.W / 2, box.H / 2);
     return;
   }
-  const geo = weatherGeometry(c.curve, c.weather);
-  const xs = c.curve.heel_deg;
-  const ys = c.curve.gz_m;
-  const xmin = Math.min(0, geo ? Math.floor(geo.marks.rollBack / 10) * 10 : 0);
-  // Up to a little past the vanishing angle (at least 50°: area b may run to it).
-  const vanish = c.vanishing_angle_deg ?? 80;
-  const xmax = Math.min(90, Math.max(50, Math.ceil((vanish + 5) / 10) * 10));
-  const inRange = ys.filter((_, i) => xs[i] <= xmax);
-  let ymax = Math.max(...inRange, geo ? geo.lw2 : 0) * 1.15;
-  // Below zero only as far as the curve's maximum above it: the areas are what matters.
-  let ymin = Math.max(Math.min(0, ...inRange, xmin < 0 ? gzAtCurve(c.curve, xmin) : 0) * 1.15, -ymax);
-  if (!(ymax > ymin)) { ymax = 1; ymin = -1; }
-  const L = 56; const R = 12; const T = 14; const B = 34;
-  const X = (p) => L + ((p - xmin) / (xmax - xmin)) * (W - L - R);
-  const Y = (g) => T + ((ymax - g) / (ymax - ymin)) * (H - T - B);
-  // axes and grid
-  ctx.strokeStyle = '#dde3e8'; ctx.lineWidth = 1; ctx.font = '11px sans-serif'; ctx.fillStyle = '#33414d';
-  ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-  for (let p = xmin; p <= xmax; p += 10) { ctx.beginPath(); ctx.moveTo(X(p), T); ctx.lineTo(X(p), H - B); ctx.stroke(); ctx.fillText(`${p}°`, X(p), H - B + 4); }
-  const ystep = niceStep((ymax - ymin) / 5);
-  ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-  for (let g = Math.ceil(ymin / ystep) * ystep; g <= ymax; g += ystep) { ctx.beginPath(); ctx.moveTo(L, Y(g)); ctx.lineTo(W - R, Y(g)); ctx.stroke(); ctx.fillText(g.toFixed(2), L - 4, Y(g)); }
-  ctx.strokeStyle = '#56646f'; ctx.beginPath(); ctx.moveTo(L, Y(0)); ctx.lineTo(W - R, Y(0)); ctx.stroke();
-  ctx.save(); ctx.translate(12, (T + H - B) / 2); ctx.rotate(-Math.PI / 2); ctx.textAlign = 'center'; ctx.fillText('GZ (m), free-surface corrected', 0, 0); ctx.restore();
-  // areas
-  const fillPoly = (pts, color) => {
-    if (!pts.length) return;
-    ctx.beginPath(); pts.forEach(([p, g], i) => (i ? ctx.lineTo(X(p), Y(g)) : ctx.moveTo(X(p), Y(g)))); ctx.closePath();
-    ctx.fillStyle = color; ctx.fill();
-  };
-  if (geo) {
-    fillPoly(geo.a, 'rgba(200, 60, 40, 0.35)');
-    fillPoly(geo.b, 'rgba(40, 120, 200, 0.35)');
-    label(ctx, 'a', centroid(geo.a), X, Y); label(ctx, 'b', centroid(geo.b), X, Y);
-    if (geo.a.length) marks.push('area-a');
-    if (geo.b.length) marks.push('area-b');
-  }
-  // the GZ curve (odd about upright below 0°), clipped to the plot
-  ctx.save(); ctx.beginPath(); ctx.rect(L, T, W - L - R, H - T - B); ctx.clip();
-  ctx.strokeStyle = '#0b3954'; ctx.lineWidth = 2; ctx.beginPath();
-  let first = true;
-  for (let p = xmin; p <= xmax; p += 0.5) {
-    const g = gzAtCurve(c.curve, p);
-    if (first) { ctx.moveTo(X(p), Y(g)); first = false; } else ctx.lineTo(X(p), Y(g));
-  }
-  ctx.stroke();
-  ctx.restore();
-  // The cause's lever: the core's curve (1° points, signed heel), drawn from upright.
-  const cl = c.causeLever;
-  const leverAt = (p) => {
-    const i = cl.heel_deg.findIndex((h) => h >= p);
-    if (i <= 0) return cl.lever_m[Math.max(i, 0)];
-    const t = (p - cl.heel_deg[i - 1]) / (cl.heel_deg[i] - cl.heel_deg[i - 1]);
-    return cl.lever_m[i - 1] + t * (cl.lever_m[i] - cl.lever_m[i - 1]);
-  };
-  if (cl && cl.lever_m.every(Number.isFinite)) {
-    const p0 = Math.max(0, xmin);
-    const varies = Math.max(...cl.lever_m) - Math.min(...cl.lever_m) > 1e-4;
-    ctx.save(); ctx.beginPath(); ctx.rect(L, T, W - L - R, H - T - B); ctx.clip();
-    ctx.strokeStyle = '#1b7f3b'; ctx.lineWidth = 1.8; ctx.setLineDash([7, 4]); ctx.beginPath();
-    for (let p = p0; p <= xmax; p += 1) {
-      if (p === p0) ctx.moveTo(X(p), Y(leverAt(p))); else ctx.lineTo(X(p), Y(leverAt(p)));
-    }
-    ctx.stroke(); ctx.setLineDash([]); ctx.restore();
-    ctx.fillStyle = '#1b7f3b'; ctx.font = '11px sans-serif'; ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
-    ctx.fillText(varies ? 'heeling lever l(φ)' : 'heeling lever', X(p0) + 4, Y(leverAt(p0)) - 2);
-    marks.push('cause-lever');
-  }
-  if (geo) {
-    hline(ctx, geo.lw1, '#b35c00', 'lw1', X, Y, xmin, xmax); hline(ctx, geo.lw2, '#b3002d', 'lw2', X, Y, xmin, xmax);
-    marks.push('lw1', 'lw2');
-  }
-  // vertical marks
-  const vmark = (p, text, color, key) => {
-    if (p == null || !Number.isFinite(p) || p < xmin || p > xmax) return;
-    ctx.strokeStyle = color; ctx.setLineDash([4, 3]); ctx.lineWidth = 1.2;
-    ctx.beginPath(); ctx.moveTo(X(p), T); ctx.lineTo(X(p), H - B); ctx.stroke(); ctx.setLineDash([]);
-    ctx.fillStyle = color; ctx.textAlign = 'left'; ctx.textBaseline = 'top'; ctx.font = '11px sans-serif';
-    ctx.fillText(text, X(p) + 2, T + 2 + 12 * (marks.length % 3));
-    marks.push(key);
-  };
-  vmark(30, '30°', '#56646f', '30'); vmark(40, '40°', '#56646f', '40');
-  vmark(c.downflooding_angle_deg, 'φf', '#7a1fa2', 'phif');
-  if (geo) {
-    vmark(geo.marks.phi0, 'φ0', '#b35c00', 'phi0');
-    vmark(geo.marks.rollBack, 'φ0−φ1', '#b3002d', 'phi1');
-    vmark(geo.marks.phi2, 'φ2', '#1f5fa2', 'phi2');
-  }
+  const d = chartData(c);
+  const X = (p) => box.L + ((p - d.xmin) / (d.xmax - d.xmin)) * (box.W - box.L - box.R);
+  const Y = (g) => box.T + ((d.ymax - g) / (d.ymax - d.ymin)) * (box.H - box.T - box.B);
+  drawAxes(ctx, d, X, Y, box);
+  drawCurves(ctx, d, X, Y, box, marks);
+  drawMarks(ctx, c, d, X, Y, box, marks);
   canvas.dataset.marks = marks.join(' ');
-  canvas.setAttribute('aria-label', `GZ curve of the criteria${geo ? `: area a ${fmtN(c.weather.area_a_m_rad, 4)} and area b ${fmtN(c.weather.area_b_m_rad, 4)} m·rad, φ0 ${fmtN(geo.marks.phi0, 1)}°, φ1 ${fmtN(c.weather.phi1_deg, 1)}°, φ2 ${fmtN(geo.marks.phi2, 1)}°` : ' (no windage given: no weather criterion)'}; 30° and 40° marked`);
-}
-
-function gzAtCurve(curve, p) {
-  const s = p < 0 ? -1 : 1;
-  const a = Math.abs(p);
-  const x = curve.heel_deg; const y = curve.gz_m;
-  for (let i = 1; i < x.length; i++) if (a <= x[i]) return s * (y[i - 1] + ((y[i] - y[i - 1]) * (a - x[i - 1])) / (x[i] - x[i - 1]));
-  return s * y[y.length - 1];
+  const w = c.weather;
+  canvas.setAttribute('aria-label', `GZ curve of the criteria${w ? `: area a ${fmtN(w.area_a_m_rad, 4)} and area b ${fmtN(w.area_b_m_rad, 4)} m·rad, φ0 ${fmtN(w.phi0_deg, 1)}°, φ1 ${fmtN(w.phi1_deg, 1)}°, φ2 ${fmtN(w.phi2_deg, 1)}°` : ' (no windage given: no weather criterion)'}; 30° and 40° marked`);
 }
 
 function niceStep(raw) {

@@ -1,10 +1,10 @@
 // The officer's parts of the page: the ship-and-loading fields the stability rules need
 // (hull from dimensions, free-surface moment, windage, downflooding angle, bilge keels,
 // service speed, passenger ship), the heeling cause with only its own fields, the criteria
-// card (the core's `criteria`: every row, the overall verdict) and the weather criterion's
-// GZ chart (areas a and b, φ0, φ1, φ2, 30°, 40°). Every field is made from the core's schema
+// card (the core's `criteria`: every row, the overall verdict); the weather criterion's GZ
+// chart is drawn by officer-ui.js from the core's `criteriaChart`. Every field is made from the core's schema
 // (unit, range, default, description); this module only names them in words.
-// The pure functions (fieldId, verdictOf, rollBanner, weatherGeometry, causeFields) are
+// The pure functions (fieldId, verdictOf, rollBanner, causeFields) are
 // unit-tested in Node (tests/js/officer.test.mjs); the rest writes to the page through
 // textContent only.
 
@@ -116,10 +116,15 @@ export function verdictOf(c) {
   for (const g of groups.values()) if (!g.some((r) => r.pass)) failed.push(...g);
   const pass = !!c?.all_pass && failed.length === 0;
   const n = rows.length;
+  // Said from the same rows the table shows: how many read "pass", how many are a way of a
+  // criterion that another way meets ("no (the other way passes)"), how many fail.
+  const passing = rows.filter((r) => r.pass).length;
+  const other = n - passing - failed.length;
+  const others = other ? `; ${other} row${other > 1 ? 's are ways' : ' is a way'} of a criterion that its other way meets` : '';
   const text = pass
-    ? `Every criterion checked passes (${n} rows) for this loading.`
+    ? `Every criterion checked is met for this loading: ${passing} of ${n} rows pass${others}.`
     : `FAILS ${failed.length} of ${n} criteria rows: ${[...new Set(failed.map((r) => `${r.clause} ${r.quantity}`))].slice(0, 3).join('; ')}${failed.length > 3 ? '; …' : '.'}`;
-  return { pass, failed, text };
+  return { pass, failed, text, passing, other };
 }
 
 /**
@@ -143,48 +148,4 @@ export function rollBanner(sim, criteria, fmtDeg = (v) => v.toFixed(1)) {
   const head = /largest roll/i.test(summary) ? 'No capsize in this run.' : `No capsize in this run: largest roll ${fmtDeg(sim.max_roll_deg)}°.`;
   const tail = rulesFail ? ' The loading fails the stability criteria (see the card above).' : verdict ? '' : ' The criteria are still being checked.';
   return { cls, text: `${head} ${summary}${tail}`.replace(/\s+/g, ' ').trim() };
-}
-
-/** GZ at heel φ (deg) on the curve, odd about upright (GZ(−φ) = −GZ(φ)), linear between points. */
-export function gzAt(curve, phi) {
-  const s = phi < 0 ? -1 : 1;
-  const a = Math.abs(phi);
-  const x = curve.heel_deg;
-  const y = curve.gz_m;
-  if (a <= x[0]) return s * y[0] * (x[0] === 0 ? 1 : a / x[0]);
-  for (let i = 1; i < x.length; i++) {
-    if (a <= x[i]) return s * (y[i - 1] + ((y[i] - y[i - 1]) * (a - x[i - 1])) / (x[i] - x[i - 1]));
-  }
-  return s * y[y.length - 1];
-}
-
-/**
- * The weather criterion drawn on the GZ curve: the polygons of area a (lw2 above GZ, from
- * the roll back φ0 − φ1 to the gust's intercept) and area b (GZ above lw2, from that
- * intercept to φ2), as [heel_deg, lever_m] points, and the marks. Null without a weather
- * result. Points every `step` degrees plus the ends.
- */
-export function weatherGeometry(curve, w, step = 0.5) {
-  if (!w || !curve) return null;
-  const from = w.roll_back_heel_deg ?? (w.phi0_deg - w.phi1_deg);
-  const c = w.gust_intercept_deg;
-  const to = w.phi2_deg;
-  const lw2 = w.lw2_m;
-  const between = (a, b) => {
-    const xs = [a];
-    for (let p = Math.ceil(a / step) * step; p < b; p += step) if (p > a) xs.push(p);
-    xs.push(b);
-    return xs;
-  };
-  const poly = (a, b) => {
-    if (!(b > a)) return [];
-    const xs = between(a, b);
-    return [...xs.map((p) => [p, gzAt(curve, p)]), [b, lw2], [a, lw2]];
-  };
-  return {
-    a: c != null ? poly(from, c) : [],
-    b: c != null && to != null ? poly(c, to) : [],
-    lw1: w.lw1_m, lw2,
-    marks: { phi0: w.phi0_deg, rollBack: from, phi2: to },
-  };
 }

@@ -14,8 +14,9 @@ import { explain, message } from './messages.js';
 import { readForm, saveState, fmt } from './form.js';
 import { numberBox, caseCaption } from './results.js';
 import { checkOptions, PROBABILITY_RANGES, ROLL_STATS_RANGES } from './sea.js';
-import { WASM_SLOWER } from './runs.js';
+import { pace, notePace } from './runs.js';
 import { setBusyButton } from './sea-needs.js';
+import { probabilityCsv, rollStatsCsv, saveText } from './downloads.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -127,6 +128,15 @@ export function setupProbability(ctx) {
   showOptions();
   for (const id of [...Object.values(OPTION_INPUTS), ...Object.values(RS_INPUTS)]) $(id).addEventListener('input', keepOptions);
 
+  setupProbabilityTab(ctx);
+  setupRollStats(ctx);
+  const form = $('form');
+  for (const ev of ['input', 'change']) form.addEventListener(ev, () => setTimeout(markStale, 0));
+}
+
+
+/** The elements of the probability tab, and its busy state. */
+function probabilityUi() {
   const msg = $('prob-msg');
   const st = $('prob-status');
   const button = $('run-prob');
@@ -135,104 +145,143 @@ export function setupProbability(ctx) {
   const bar = $('prob-progress');
   const label = $('prob-progress-label');
 
-  function busy(on) {
+  const busy = (on) => {
     setBusyButton(button, on);
     setBusyButton($('prob-rerun'), on);
     cancelButton.disabled = !on;
     box.hidden = !on;
     st.className = on ? 'ana-status busy' : 'ana-status';
-  }
+  };
 
-  async function start() {
-    if (button.disabled) return;
-    msg.textContent = '';
-    msg.title = '';
-    $('prob-ask').hidden = true;
-    const f = seaCase(ctx, msg, 'The probability of a dynamic angle');
-    if (!f) return;
-    const typed = readOptions(OPTION_INPUTS);
-    const bad = checkOptions(typed, PROBABILITY_RANGES);
-    showOptionErrors(OPTION_INPUTS, bad);
-    if (bad.length) { msg.textContent = 'Check the options above the button.'; $(OPTION_INPUTS[bad[0][0]]).focus(); return; }
-    const options = { ...typed, thresholds_deg: [], downflooding_deg: f.scenario.criteria?.downflooding_angle_deg ?? null };
-    const workers = Pool.probabilityWorkers(options);
-    busy(true);
-    st.textContent = 'Pricing the run…';
-    let est = null;
-    try {
-      pool ??= new Pool(ctx.module);
-      // Priced as one worker's share (what each worker runs, and what the core's work limit
-      // is checked on in each): the shares run side by side.
-      const share = workers > 1 ? { ...options, part: { index: 0, count: workers } } : options;
-      est = await pool.size(1)[0].call('estimate', { command: 'probability', scenario: f.scenario, options: share });
-    } catch (e) {
-      busy(false);
-      st.textContent = '';
-      if (!(e instanceof Cancelled)) showError(e, msg, OPTION_INPUTS);
-      else msg.textContent = 'Stopped.';
-      return;
-    }
-    const seconds = est.seconds * WASM_SLOWER;
-    if (!est.within_limit) {
-      busy(false);
-      st.textContent = '';
-      msg.textContent = `This run is more than the page computes at once (about ${Math.round(est.seconds)} s of computing for each of ${workers} worker${workers > 1 ? 's' : ''}; the limit is ${Math.round(est.limit_s)} s): use fewer onsets or realisations, a shorter record, or fewer wave components.`;
-      return;
-    }
-    const go = () => run(f, options, seconds);
-    if (seconds > ASK_ABOVE_S) {
-      busy(false);
-      st.textContent = '';
-      const shown = seconds < 100 ? Math.round(seconds) : Math.round(seconds / 10) * 10;
-      $('prob-ask-text').textContent = `This run will take about ${shown} s on ${workers} worker${workers > 1 ? 's' : ''} `
-        + `(${options.onsets.toLocaleString('en-GB')} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s `
-        + `on ${est.panels.toLocaleString('en-GB')} panels); start it?`;
-      $('prob-ask').hidden = false;
-      $('prob-ask-yes').onclick = () => { $('prob-ask').hidden = true; busy(true); go(); };
-      $('prob-ask-no').onclick = () => { $('prob-ask').hidden = true; st.textContent = 'Not run.'; };
-      $('prob-ask-yes').focus({ preventScroll: true });
-      return;
-    }
-    go();
-  }
+  return { msg, st, button, cancelButton, box, bar, label, busy };
+}
 
-  async function run(f, options, seconds) {
-    const total = options.onsets * options.seeds;
-    bar.max = total;
-    bar.value = 0;
-    const workers = Pool.probabilityWorkers(options);
-    label.textContent = `0 of ${total} onsets`;
-    st.textContent = `Running the realisations on ${workers} worker${workers > 1 ? 's' : ''} (about ${Math.max(1, Math.round(seconds))} s)…`;
-    const t0 = performance.now();
-    try {
-      pool ??= new Pool(ctx.module);
-      const { result } = await pool.probability(f.scenario, options, (done) => {
-        bar.value = done;
-        label.textContent = `${done} of ${total} onsets`;
-        st.textContent = `Branching from the realisations: ${done} of ${total} onsets done…`;
-      });
-      const s = (performance.now() - t0) / 1000;
-      const caption = `${caseCaption(f, null, null)} · probability: ${options.onsets} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s`;
-      shown = { scenario: f.scenario, options, result, workers, seconds: s, caption, key: JSON.stringify([f.scenario, options]) };
-      session.probability = shown;
-      show(shown);
-      st.dataset.done = `Done in ${fmt(s, 1)} s on ${workers} worker${workers > 1 ? 's' : ''}.`;
-      st.textContent = st.dataset.done;
-    } catch (e) {
-      st.textContent = '';
-      if (e instanceof Cancelled) { msg.textContent = 'Cancelled: every worker was stopped. The last result (if any) is kept.'; }
-      else { pool?.terminate(); pool = null; showError(e, msg, OPTION_INPUTS); }
-    } finally {
-      busy(false);
-      markStale();
-    }
-  }
-
+/** The probability tab: price the run (the core's estimate), ask when long, run on the pool. */
+function setupProbabilityTab(ctx) {
+  const ui = probabilityUi();
+  const { button, cancelButton } = ui;
+  const start = () => startProbability(ctx, ui);
+  $('dl-prob-csv').addEventListener('click', () => {
+    if (shown) saveText(probabilityCsv(shown.result, shown.scenario, shown.options), 'text/csv', 'heelwave-probability.csv');
+  });
+  $('dl-rollstats-csv').addEventListener('click', () => {
+    const r = session.rollStats;
+    if (r) saveText(rollStatsCsv(r.result, r.scenario, r.options), 'text/csv', 'heelwave-roll-statistics.csv');
+  });
   button.addEventListener('click', start);
   $('prob-rerun').addEventListener('click', start);
   cancelButton.addEventListener('click', () => { pool?.terminate(); pool = null; });
 
-  // ---------------------------------------------------------- roll statistics
+}
+
+/** Check the options, price the run in a worker and run it (or ask first when it is long). */
+async function startProbability(ctx, ui) {
+  const { msg, st, button, busy } = ui;
+  if (button.disabled) return;
+  msg.textContent = '';
+  msg.title = '';
+  $('prob-ask').hidden = true;
+  const f = seaCase(ctx, msg, 'The probability of a dynamic angle');
+  if (!f) return;
+  const typed = readOptions(OPTION_INPUTS);
+  const bad = checkOptions(typed, PROBABILITY_RANGES);
+  showOptionErrors(OPTION_INPUTS, bad);
+  if (bad.length) { msg.textContent = 'Check the options above the button.'; $(OPTION_INPUTS[bad[0][0]]).focus(); return; }
+  const options = { ...typed, thresholds_deg: [], downflooding_deg: f.scenario.criteria?.downflooding_angle_deg ?? null };
+  const workers = Pool.probabilityWorkers(options);
+  busy(true);
+  st.textContent = 'Pricing the run…';
+  let est = null;
+  try {
+    pool ??= new Pool(ctx.module);
+    // Priced as one worker's share (what each worker runs, and what the core's work limit
+    // is checked on in each): the shares run side by side.
+    const share = workers > 1 ? { ...options, part: { index: 0, count: workers } } : options;
+    est = await pool.size(1)[0].call('estimate', { command: 'probability', scenario: f.scenario, options: share });
+  } catch (e) {
+    busy(false);
+    st.textContent = '';
+    if (!(e instanceof Cancelled)) showError(e, msg, OPTION_INPUTS);
+    else msg.textContent = 'Stopped.';
+    return;
+  }
+  // In this page's time on this machine (the pace of its last measured run), the shares
+  // side by side: more workers than cores share them.
+  const cores = Math.max(1, navigator.hardwareConcurrency || 2);
+  const seconds = est.seconds * pace() * Math.max(1, workers / cores);
+  if (!est.within_limit) {
+    busy(false);
+    st.textContent = '';
+    msg.textContent = `This run is more than the page computes at once (about ${Math.round(est.seconds)} s of computing for each of ${workers} worker${workers > 1 ? 's' : ''}; the limit is ${Math.round(est.limit_s)} s): use fewer onsets or realisations, a shorter record, or fewer wave components.`;
+    return;
+  }
+  const go = () => runProbability(ctx, ui, f, options, seconds, est, workers / cores);
+  if (seconds > ASK_ABOVE_S) {
+    busy(false);
+    st.textContent = '';
+    const shown = seconds < 100 ? Math.round(seconds) : Math.round(seconds / 10) * 10;
+    $('prob-ask-text').textContent = `This run will take about ${shown} s on ${workers} worker${workers > 1 ? 's' : ''} `
+      + `(${options.onsets.toLocaleString('en-GB')} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s `
+      + `on ${est.panels.toLocaleString('en-GB')} panels); start it?`;
+    $('prob-ask').hidden = false;
+    $('prob-ask-yes').onclick = () => { $('prob-ask').hidden = true; busy(true); go(); };
+    $('prob-ask-no').onclick = () => { $('prob-ask').hidden = true; st.textContent = 'Not run.'; };
+    $('prob-ask-yes').focus({ preventScroll: true });
+    return;
+  }
+  go();
+}
+
+/** Run the probability on the pool, with its progress, and show it. */
+async function runProbability(ctx, ui, f, options, seconds, est, share) {
+  const { msg, st, bar, label, busy } = ui;
+  const total = options.onsets * options.seeds;
+  const workers = Pool.probabilityWorkers(options);
+  st.textContent = `Running the realisations on ${workers} worker${workers > 1 ? 's' : ''} (about ${Math.max(1, Math.round(seconds))} s)…`;
+  const t0 = performance.now();
+  // Progress from the first second: each worker first simulates its realisations' records
+  // (no onset is done meanwhile), then branches its onsets; the bar follows the time against
+  // the estimate until the onsets' count overtakes it, and the line says both.
+  let done = 0;
+  const tick = () => {
+    const t = (performance.now() - t0) / 1000;
+    bar.max = 1;
+    bar.value = Math.max(done / total, Math.min(0.95, t / seconds));
+    label.textContent = `${done} of ${total} onsets · ${fmt(t, 0)} s of about ${Math.max(1, Math.round(seconds))} s`
+      + (done ? '' : ' (simulating the records of the realisations first)');
+  };
+  tick();
+  const timer = setInterval(tick, 500);
+  try {
+    pool ??= new Pool(ctx.module);
+    const { result } = await pool.probability(f.scenario, options, (d) => {
+      done = d;
+      tick();
+      st.textContent = `Branching from the realisations: ${done} of ${total} onsets done…`;
+    });
+    const s = (performance.now() - t0) / 1000;
+    notePace(est, s / Math.max(1, share));
+    const caption = `${caseCaption(f, null, null)} · probability: ${options.onsets} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s`;
+    shown = { scenario: f.scenario, options, result, workers, seconds: s, caption, key: JSON.stringify([f.scenario, options]) };
+    session.probability = shown;
+    show(shown);
+    $('dl-prob-csv').disabled = false;
+    $('dl-json').disabled = false;
+    st.dataset.done = `Done in ${fmt(s, 1)} s on ${workers} worker${workers > 1 ? 's' : ''}.`;
+    st.textContent = st.dataset.done;
+  } catch (e) {
+    st.textContent = '';
+    if (e instanceof Cancelled) { msg.textContent = 'Cancelled: every worker was stopped. The last result (if any) is kept.'; }
+    else { pool?.terminate(); pool = null; showError(e, msg, OPTION_INPUTS); }
+  } finally {
+    clearInterval(timer);
+    busy(false);
+    markStale();
+  }
+}
+
+/** The roll-statistics tab: the realisations without the moment in one worker. */
+function setupRollStats(ctx) {
   const rsMsg = $('rollstats-msg');
   const rsSt = $('rollstats-status');
   const rsButton = $('run-rollstats');
@@ -257,8 +306,11 @@ export function setupProbability(ctx) {
         rsSt.textContent = `Realisation ${done} of ${total} done…`;
       });
       const caption = `${caseCaption(f, null, null)} · roll statistics: ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s`;
-      rsShown = { scenario: JSON.stringify(f.scenario), result: r, caption };
+      rsShown = { scenario: JSON.stringify(f.scenario), result: r, caption, options };
+      session.rollStats = { scenario: f.scenario, options, result: r };
       showRollStats(r);
+      $('dl-rollstats-csv').disabled = false;
+      $('dl-json').disabled = false;
       rsSt.className = 'ana-status';
       rsSt.textContent = `Done in ${fmt((performance.now() - t0) / 1000, 1)} s.`;
     } catch (e) {
@@ -273,8 +325,6 @@ export function setupProbability(ctx) {
   });
   rsCancel.addEventListener('click', () => { rsEngine?.terminate(); rsEngine = null; });
 
-  const form = $('form');
-  for (const ev of ['input', 'change']) form.addEventListener(ev, () => setTimeout(markStale, 0));
 }
 
 /** Mark the shown results stale when the form (or the options) changed since. */

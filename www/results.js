@@ -118,6 +118,7 @@ export function showRollBanner(r) {
 
 export function showSim(r) {
   $('results-empty').hidden = true;
+  $('results-empty').classList.remove('void');
   showRollBanner(r);
   const dl = $('sim-numbers');
   dl.replaceChildren();
@@ -151,6 +152,35 @@ export function showSim(r) {
   $('dl-json').disabled = false;
 }
 
+/**
+ * The last run failed (or was refused by the core): the simulation shown before was another
+ * case's, so every number, banner, chart and download of it goes, and the card says why.
+ * `reason` is the page's sentence for the failure.
+ */
+export function voidSim(reason) {
+  session.sim = null;
+  session.simCase = null;
+  session.simStatics = null;
+  $('capsize-banner').hidden = true;
+  $('moment-cause').hidden = true;
+  $('sim-numbers').replaceChildren();
+  $('sim-more').replaceChildren();
+  $('sim-notes').replaceChildren();
+  const empty = $('results-empty');
+  empty.hidden = false;
+  empty.classList.add('void');
+  empty.textContent = `No result for the inputs on the form: ${reason} The earlier run's numbers, charts and downloads were cleared, as they were of another case.`;
+  $('dl-csv').disabled = true;
+  $('dl-json').disabled = !hasResults();
+  drawSimCharts();
+  markStale(readForm());
+}
+
+/** Whether the page shows a result that "All results (JSON)" holds. */
+export function hasResults() {
+  return !!(session.sim || session.runs.length || session.probability || session.rollStats);
+}
+
 /** The wave profile of the last simulation, with the hull and floating of its own case. */
 export function drawProfile() {
   const st = session.simStatics ?? session.statics;
@@ -169,6 +199,13 @@ export function drawSimCharts() {
   charts.draw('chart-sea', sim?.sea_state ? { sim } : null, EMPTY.sea);
   if (wasHidden && !fig.hidden) charts.redraw('chart-sea');
   if (sim) drawProfile(); else charts.draw('chart-profile', null, EMPTY.profile);
+}
+
+/** The last sweep failed: the summary of the one before (another case) goes. */
+export function voidSweep() {
+  session.lastSweep = null;
+  $('sweep-summary').hidden = true;
+  $('sweep-numbers').replaceChildren();
 }
 
 export function showSweepSummary(r, name, seconds, workers) {
@@ -213,7 +250,7 @@ export function drawRuns() {
   });
   $('clear-runs').disabled = runs.length === 0;
   $('dl-sweep-csv').disabled = runs.length === 0;
-  $('dl-json').disabled = !session.sim && runs.length === 0;
+  $('dl-json').disabled = !hasResults();
 }
 
 /**

@@ -11,7 +11,7 @@ import {
   coreErrors, setStatus, setMsg, showMsgs, showCoreError, focusFirst, message, explain,
 } from './messages.js';
 import {
-  EMPTY, showHydro, showSim, showRollBanner, drawSimCharts, drawProfile, drawRuns, showSweepSummary, runName, markStale,
+  EMPTY, showHydro, showSim, voidSim, voidSweep, showRollBanner, drawSimCharts, drawProfile, drawRuns, showSweepSummary, runName, markStale,
 } from './results.js';
 import * as charts from './charts.js';
 import { showCriteria } from './officer-ui.js';
@@ -105,7 +105,12 @@ export function onChange(changed = null, { now = false } = {}) {
   // Counted now, not when the timer fires: a run started in the 180 ms before the statics
   // begin is newer than this change, and its status must not be replaced by "Ready".
   const runsAtChange = { runs: session.runsStarted, status: $('status').textContent };
-  if (f.errors.some(([id]) => !id.startsWith('sweep-'))) { if (session.criteria) showCriteria(session.criteria, { stale: true }); }
+  // A field the page refuses: the statics of the last good form stay, marked; with none yet,
+  // the cards say why they are empty rather than "Computing…".
+  if (f.errors.some(([id]) => !id.startsWith('sweep-'))) {
+    if (session.criteria) showCriteria(session.criteria, { stale: true });
+    if (!session.statics) notComputed('the highlighted fields need a change first.');
+  }
   // At the page's start the job goes to the worker at once, ahead of the rest of the set-up.
   else if (now) runStatics(f, runsAtChange);
   else staticsTimer = setTimeout(() => runStatics(f, runsAtChange), 180);
@@ -126,6 +131,7 @@ async function runStatics(f, before = { runs: session.runsStarted, status: $('st
     if (f.ui.hullFile) { r.outline.name = f.ui.hullFile; r.hydro.hull = f.ui.hullFile; }
     session.statics = r;
     session.staticsCase = f.scenario;
+    session.staticsVoid = null;
     // The statics have checked every field but the hydrodynamics (a run or the probe does).
     for (const id of [...coreErrors.keys()]) if (id !== 'hydro') coreErrors.delete(id);
     showMsgs(f.errors);
@@ -163,8 +169,34 @@ async function runStatics(f, before = { runs: session.runsStarted, status: $('st
     session.autoRun = false;
     const msg = message(e);
     const id = showCoreError(msg, 'field');
-    if (!session.busy) setStatus(id ? 'Check the highlighted field.' : `Error: ${msg}`, 'error');
+    notComputed(id ? 'the highlighted field needs a change first.' : `the hydrostatics failed: ${explain(msg).text}`);
+    if (!session.busy) setStatus(id ? 'Check the highlighted field.' : `Error: ${explain(msg).text}`, 'error');
   }
+}
+
+/**
+ * The statics of the form are not computed (a field the page or the core refuses): the
+ * hydrostatics, the GZ chart and the criteria of an earlier form go, and each says why, so
+ * that nothing stays "Computing…" or "Checking…".
+ */
+function notComputed(why) {
+  session.staticsVoid = why;
+  session.statics = null;
+  session.staticsCase = null;
+  session.criteria = null;
+  showCriteria(null, { notRun: why });
+  offerWeatherTimeDomain(null);
+  $('hull-name').textContent = '';
+  const t = document.querySelector('#hydro-table tbody');
+  t.replaceChildren();
+  const tr = document.createElement('tr');
+  const td = document.createElement('td');
+  td.className = 'void';
+  td.textContent = `Not computed, because ${why}`;
+  tr.append(td);
+  t.append(tr);
+  document.querySelector('#heeling-table tbody').replaceChildren();
+  charts.draw('chart-gz', null, `No GZ curve: not computed, because ${why}`);
 }
 
 /**
@@ -243,7 +275,7 @@ function compareMeshes(f, r) {
     show(c);
   }).catch((e) => {
     if (e instanceof Cancelled || meshCompared.seq !== seq) return;
-    info.textContent = `${r.hydro.panels.toLocaleString('en-GB')} panels cut from the file (no comparison with the full mesh: ${message(e)}).`;
+    info.textContent = `${r.hydro.panels.toLocaleString('en-GB')} panels cut from the file (no comparison with the full mesh: ${explain(message(e)).text}).`;
   });
 }
 
@@ -287,6 +319,22 @@ export const ASK_ABOVE_S = 5;
  * `estimateCost` prices (BENCHMARKS.md: about 1.3 times).
  */
 export const WASM_SLOWER = 1.3;
+
+/**
+ * The page's pace on this machine: the computing time a run took here over the core's
+ * estimate of it (`estimateCost`, priced on the native reference core), kept from the last
+ * run measured. Before any, WASM_SLOWER. A loaded machine or a slow phone raises it, so that
+ * the next estimate the page gives is of this machine.
+ */
+export function pace() {
+  return session.pace ?? WASM_SLOWER;
+}
+
+/** Learn the pace from a run of `seconds` (s, measured) whose estimate was `est`. */
+export function notePace(est, seconds) {
+  if (!est?.seconds || !(seconds > 0.3)) return; // too short to tell (start-up costs dominate)
+  session.pace = Math.min(20, Math.max(0.5, seconds / est.seconds));
+}
 
 /** The question to ask before running a case of this estimate, or null to run it at once. */
 export function askText(est) {
@@ -351,7 +399,12 @@ async function simulateCase(opts) {
   const f = currentCase();
   const errors = simErrors(f);
   showMsgs(f.errors);
-  if (errors.length) { setStatus('Not run: check the highlighted fields.', 'error'); focusFirst(errors); return undefined; }
+  if (errors.length) {
+    setStatus('Not run: check the highlighted fields.', 'error');
+    if (session.sim) voidSim('the highlighted fields need a change first.');
+    focusFirst(errors);
+    return undefined;
+  }
   setBusy('simulate', 'Simulating the roll response…');
   const t0 = performance.now();
   try {
@@ -360,6 +413,7 @@ async function simulateCase(opts) {
       const a = await simEngine().call('autoSimulate', { scenario: f.scenario, askAboveS: ASK_ABOVE_S, wasmSlower: WASM_SLOWER });
       if (!a.simulation) return a.estimate;
       r = a.simulation;
+      notePace(a.estimate, a.seconds);
     } else r = await simEngine().call('simulate', { scenario: f.scenario });
     session.sim = r;
     session.simCase = f;
@@ -383,6 +437,7 @@ async function simulateCase(opts) {
     if (e instanceof Cancelled) setStatus('Simulation cancelled. The page is ready.');
     else {
       const id = showCoreError(message(e));
+      voidSim(explain(message(e)).text);
       if (id) $(id)?.focus?.();
     }
   } finally {
@@ -431,6 +486,7 @@ export async function runSweep() {
     else {
       pool?.terminate();
       pool = null;
+      voidSweep();
       const id = showCoreError(message(e));
       if (id) $(id)?.focus?.();
     }

@@ -100,18 +100,25 @@ export function seaVisibility() {
   $('sea-more').hidden = spectrum === 'components';
 }
 
-/** The line under the sea fields: what the discretised sea will be. */
-export function seaInfo(sea, fmt) {
+/**
+ * The line under the sea fields: what the discretised sea will be. Its figures (Hs, Tp, ωp,
+ * λp) are the core's (`seaFigures`, with the scenario's gravity): the page computes none.
+ * `scenario` is the form's; a sea the core refuses gets no line (its message is by the field).
+ */
+export function seaInfo(scenario, fmt) {
+  const sea = scenario?.sea_state;
   if (!sea) { $('sea-info').textContent = ''; return; }
+  let fig;
+  try { fig = session.hw.seaFigures(scenario); } catch (e) { $('sea-info').textContent = ''; return; }
   if (sea.spectrum === 'components') {
-    const a = sea.components.reduce((m, c) => m + c.amplitude_m * c.amplitude_m, 0);
-    $('sea-info').textContent = sea.components.length
-      ? `${sea.components.length} component${sea.components.length > 1 ? 's' : ''} · Hs = 4√m0 = ${fmt(4 * Math.sqrt(a / 2), 2)} m · one component is a regular wave of height 2a`
+    const n = sea.components.length;
+    $('sea-info').textContent = n
+      ? `${n} component${n > 1 ? 's' : ''} · Hs = 4√m0 = ${fmt(fig.hs_m, 2)} m · one component is a regular wave of height 2a`
       : '';
     return;
   }
-  const tp = sea.tp_s;
-  const tpText = tp != null ? `Tp ${fmt(tp, 2)} s: ωp = ${fmt((2 * Math.PI) / tp, 3)} rad/s, λp = ${fmt((9.81 * tp * tp) / (2 * Math.PI), 0)} m` : `Tz ${fmt(sea.tz_s, 2)} s`;
-  $('sea-info').textContent = `Hs ${fmt(sea.hs_m, 2)} m · ${tpText} · ${sea.component_count} components · seed ${sea.seed}. `
+  const tz = sea.tp_s == null && sea.tz_s != null ? `Tz ${fmt(sea.tz_s, 2)} s: ` : '';
+  $('sea-info').textContent = `Hs ${fmt(fig.hs_m, 2)} m · ${tz}Tp ${fmt(fig.tp_s, 2)} s: ωp = ${fmt(fig.omega_p_rad_s, 3)} rad/s, `
+    + `λp = ${fmt(fig.lambda_p_m, 0)} m · ${sea.component_count} components · seed ${sea.seed}. `
     + 'The roll chart and the dynamic angle are of this one realisation: the Analyses’ “Probability” tab gives the distribution over many onsets.';
 }

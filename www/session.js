@@ -29,6 +29,8 @@ export const session = {
   statics: null,
   /** The scenario the statics are of. */
   staticsCase: null,
+  /** Why the form has no statics (a field refused), or null: the cards say it. */
+  staticsVoid: null,
   /** Last simulate() result, the form ({scenario, ui}) it was run for, and its statics
    * (null when they were not of that case: the current ones are drawn then). */
   sim: null,
@@ -39,8 +41,13 @@ export const session = {
   criteriaCase: null,
   /** Kept sweep runs: {name, crest_position[], dynamic_angle_deg[], …}. */
   runs: [],
+  /** The last probability shown ({scenario, options, result, …}) and roll statistics. */
+  probability: null,
+  rollStats: null,
   /** The last sweep with its case, for the summary. */
   lastSweep: null,
+  /** This machine's computing time over the core's estimate, from the last run measured (runs.js pace). */
+  pace: null,
   /** 'simulate' or 'sweep' while one runs, else null. */
   busy: null,
   /** Runs started so far (the statics only say "Ready" when none began meanwhile). */

@@ -57,11 +57,13 @@ export function convertRange(field, to) {
   return decreasing ? { min: hi, max: lo } : { min: lo, max: hi };
 }
 
-/** A converted range in words, e.g. "between 1.26 and 126 s" (3 significant digits). */
+/** A converted range in words, e.g. "above 1.26 and at most 126 s" (3 significant digits). */
 export function convertedRangeText(range, unit) {
   const r = (b) => fmtLimit(Number(b.value.toPrecision(3)));
   const u = unit ? ` ${unit}` : '';
-  if (range.min && range.max) return `between ${r(range.min)} and ${r(range.max)}${u}`;
+  if (range.min && range.max) {
+    return `${range.min.exclusive ? 'above' : 'at least'} ${r(range.min)} and ${range.max.exclusive ? 'below' : 'at most'} ${r(range.max)}${u}`;
+  }
   if (range.min) return `${range.min.exclusive ? 'above' : 'at least'} ${r(range.min)}${u}`;
   if (range.max) return `${range.max.exclusive ? 'below' : 'at most'} ${r(range.max)}${u}`;
   return 'a number';

@@ -60,7 +60,11 @@ const jobs = {
     }
     // runs.js askText: asked when the estimate in this page's time is over askAboveS.
     if (estimate && estimate.within_limit && estimate.seconds * m.wasmSlower > m.askAboveS) return { estimate, simulation: null };
-    return { estimate, simulation: hw.simulate(m.scenario) };
+    const t0 = performance.now();
+    const simulation = hw.simulate(m.scenario);
+    // The run's own computing time in this worker: the page's measure of its pace against
+    // the core's estimate (runs.js, probability.js).
+    return { estimate, simulation, seconds: (performance.now() - t0) / 1000 };
   },
   // The stability rules' verdicts on the loading (officer-ui.js's criteria card).
   criteria: (m) => hw.criteria(m.scenario, { time_domain: false }),

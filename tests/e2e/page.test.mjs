@@ -636,8 +636,8 @@ test('guided cases: one click loads the paper\'s case and runs it; the paper\'s 
   assert.equal(s.wave, null);
   const expected = hw.simulate(s).dynamic_angle_deg;
   const line = await page.textContent('#guided-still-result');
-  assert.match(line, /^paper: slightly under 30° \(< 30°\) · heelwave: (\d+\.\d\d)°$/);
-  assert.ok(Math.abs(Number(/heelwave: ([\d.]+)/.exec(line)[1]) - expected) < 0.006, `${line} vs ${expected}`);
+  assert.match(line, /^paper: slightly under 30° \(< 30°\) · heelwave: first peak (\d+\.\d\d)°, under the still-water energy balance 30\.00°/);
+  assert.ok(Math.abs(Number(/first peak ([\d.]+)/.exec(line)[1]) - expected) < 0.006, `${line} vs ${expected}`);
   assert.ok(expected < 30);
   // A sweep case: the following sea of Fig. 15, the peak over the crest positions.
   await page.click('#guided-following');
@@ -645,7 +645,7 @@ test('guided cases: one click loads the paper\'s case and runs it; the paper\'s 
   const f = scenarioOf(page.url());
   assert.equal(f.wave.heading_deg, 0);
   assert.equal(f.speed_m_s, 7.8);
-  assert.match(await page.textContent('#guided-following-result'), /^paper: peak ≈ 34° · heelwave: peak 3\d\.\d\d°$/);
+  assert.match(await page.textContent('#guided-following-result'), /^paper: peak ≈ 34° · heelwave: largest dynamic angle 3\d\.\d\d°/);
   assert.match(await page.textContent('#runs'), /following 7\.8 m\/s H=λ\/50/);
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: path.join(shots, 'guided.png') });

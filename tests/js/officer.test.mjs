@@ -1,13 +1,14 @@
 // The pure parts of the officer's page (www/officer.js): field ids, the cause's fields, the
 // overall verdict of the criteria rows (alternatives included), the roll banner that is never
-// a green pass when a rule fails, and the weather criterion's areas drawn on the GZ curve
-// (checked against the closed-form areas of a linear GZ).
+// a green pass when a rule fails, and the weather criterion's areas the chart draws (the
+// core's `criteriaChart`, checked against the closed-form areas of a linear GZ and against
+// the areas the core's criterion computed).
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageModule } from './core.mjs';
+import { loadCore, pageModule } from './core.mjs';
 
-let O;
-before(async () => { O = await pageModule('officer.js'); });
+let O, hw;
+before(async () => { O = await pageModule('officer.js'); hw = await loadCore(); });
 
 const row = (o) => ({ rule: 'IS Code', clause: '2.2.1', quantity: 'q', value: 1, required: 0.5, unit: 'm', margin: 0.5, pass: true, ...o });
 
@@ -29,13 +30,16 @@ test('each cause shows only its own fields', () => {
 test('the verdict fails when a row fails, and alternatives pass when one passes', () => {
   const ok = O.verdictOf({ all_pass: true, rows: [row(), row({ clause: '2.2.2' })] });
   assert.equal(ok.pass, true);
-  assert.match(ok.text, /2 rows/);
+  assert.match(ok.text, /2 of 2 rows pass\.$/);
   const bad = O.verdictOf({ all_pass: false, rows: [row(), row({ clause: '2.2.3', quantity: 'GZ at 30°', pass: false, margin: -0.1 })] });
   assert.equal(bad.pass, false);
   assert.equal(bad.failed.length, 1);
   assert.match(bad.text, /FAILS 1 of 2.*2\.2\.3 GZ at 30°/);
   const alt = O.verdictOf({ all_pass: true, rows: [row({ alternative: 'pure loss', pass: false }), row({ alternative: 'pure loss', pass: true })] });
   assert.equal(alt.pass, true, 'one way of the alternative passes');
+  // The headline counts the rows as the table shows them: one "pass", one "the other way passes".
+  assert.match(alt.text, /1 of 2 rows pass; 1 row is a way of a criterion that its other way meets\.$/);
+  assert.doesNotMatch(alt.text, /Every criterion checked passes/);
   const altBad = O.verdictOf({ all_pass: false, rows: [row({ alternative: 'pr', pass: false }), row({ alternative: 'pr', pass: false })] });
   assert.equal(altBad.pass, false);
   assert.equal(O.verdictOf(null).pass, false, 'no result is no pass');
@@ -65,13 +69,30 @@ const area = (pts) => Math.abs(pts.reduce((s, [x, y], i) => { const [x2, y2] = p
 
 test('areas a and b of the weather criterion on a linear GZ match their closed form', () => {
   const heel = Array.from({ length: 91 }, (_, i) => i);
-  const curve = { heel_deg: heel, gz_m: heel.map((p) => 0.01 * p) };
-  const w = { lw1_m: 0.1, lw2_m: 0.15, phi0_deg: 10, phi1_deg: 20, roll_back_heel_deg: -10, gust_intercept_deg: 15, phi2_deg: 40 };
-  const g = O.weatherGeometry(curve, w);
+  const c = {
+    curve: { heel_deg: heel, gz_m: heel.map((p) => 0.01 * p) },
+    weather: { lw1_m: 0.1, lw2_m: 0.15, phi0_deg: 10, phi1_deg: 20, roll_back_heel_deg: -10, gust_intercept_deg: 15, phi2_deg: 40 },
+  };
+  const g = hw.criteriaChart(c, -10, 60, null);
   // ∫_{-10}^{15} (0.15 − 0.01 φ) dφ and ∫_{15}^{40} (0.01 φ − 0.15) dφ, in m·deg.
-  assert.ok(Math.abs(area(g.a) - 3.125) < 1e-9, `area a ${area(g.a)}`);
-  assert.ok(Math.abs(area(g.b) - 3.125) < 1e-9, `area b ${area(g.b)}`);
-  assert.equal(O.gzAt(curve, -10), -0.1, 'odd about upright');
-  assert.deepEqual(g.marks, { phi0: 10, rollBack: -10, phi2: 40 });
+  assert.ok(Math.abs(area(g.area_a) - 3.125) < 1e-6, `area a ${area(g.area_a)}`);
+  assert.ok(Math.abs(area(g.area_b) - 3.125) < 1e-6, `area b ${area(g.area_b)}`);
+  assert.deepEqual(g.curve[0], [-10, -0.1], 'odd about upright');
+  assert.equal(g.curve.at(-1)[0], 60);
+  const none = hw.criteriaChart({ curve: c.curve, weather: null }, 0, 60, null);
+  assert.deepEqual([none.area_a, none.area_b, none.lever], [[], [], []], 'no windage: no areas');
+  const lever = hw.criteriaChart(c, 0, 10, { heel_deg: [0, 5], lever_m: [0.2, 0.1] }).lever;
+  assert.deepEqual(lever.map(([, l]) => Number(l.toFixed(12))), [0.2, 0.18, 0.16, 0.14, 0.12, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1], 'the table rule: linear, held at the ends');
+});
+
+test('the chart\'s areas a and b are the ones the core\'s weather criterion computed', () => {
+  const c = hw.criteria({ criteria: { windage_area_m2: 1200, windage_height_m: 8 } }, null);
+  assert.ok(c.weather?.area_a_m_rad > 0, 'a weather criterion with both areas');
+  const g = hw.criteriaChart(c, -30, 80, null);
+  const rad = Math.PI / 180;
+  // The polygons join 0.5° points of the same spline the core integrates: within 0.5 %.
+  assert.ok(Math.abs(area(g.area_a) * rad / c.weather.area_a_m_rad - 1) < 5e-3, `a ${area(g.area_a) * rad} vs ${c.weather.area_a_m_rad}`);
+  assert.ok(Math.abs(area(g.area_b) * rad / c.weather.area_b_m_rad - 1) < 5e-3, `b ${area(g.area_b) * rad} vs ${c.weather.area_b_m_rad}`);
+});
   assert.equal(O.weatherGeometry(curve, null), null, 'no windage: nothing drawn');
 });
