@@ -963,7 +963,10 @@ pub fn criteria_chart(
             "criteriaChart: needs a curve of at least two points and fromDeg < toDeg",
         ));
     }
-    let heel: Vec<f64> = c.curve.heel_deg[..n].iter().map(|d| d.to_radians()).collect();
+    let heel: Vec<f64> = c.curve.heel_deg[..n]
+        .iter()
+        .map(|d| d.to_radians())
+        .collect();
     let rc = RightingCurve::from_samples(heel, c.curve.gz_m[..n].to_vec(), 0.0, None, None);
     let top = rc.max_heel().to_degrees();
     // GZ (m) at heel `deg` (deg), held at the curve's last sample beyond it.
@@ -985,7 +988,8 @@ pub fn criteria_chart(
         .collect();
     let area = |a: Option<f64>, b: Option<f64>, lw2: f64| match (a, b) {
         (Some(a), Some(b)) if b > a => {
-            let mut pts: Vec<(f64, f64)> = between(a, b, 0.5).into_iter().map(|p| (p, gz(p))).collect();
+            let mut pts: Vec<(f64, f64)> =
+                between(a, b, 0.5).into_iter().map(|p| (p, gz(p))).collect();
             pts.push((b, lw2));
             pts.push((a, lw2));
             pts

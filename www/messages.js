@@ -161,7 +161,9 @@ export function setSchemaFields(byPath) { SCHEMA = byPath; }
 
 const escapeRe = (t) => t.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 /** Every name a core message may carry, longest first (so `wave.height_m` goes before `wave`). */
-const NAMES = Object.keys(WORDS).sort((a, b) => b.length - a.length);
+// Only the names no English sentence holds (dotted paths, snake_case, flags): a bare word of
+// the core's text (hull, wave, record, part) stays as it is, unless the core quotes it.
+const NAMES = Object.keys(WORDS).filter((n) => /[._[]/.test(n)).sort((a, b) => b.length - a.length);
 const NAME_RE = new RegExp(`(?<![\\w.-])(${NAMES.map(escapeRe).join('|')})(?![\\w])`, 'g');
 
 /** Words inside a sentence: a label's first letter in lower case, unless it is a symbol (KG, Hs, Δ). */
@@ -229,19 +231,20 @@ export function plainMessage(msg) {
   if (m) {
     const [, path, value, reason] = m;
     const what = value === 'null' ? wordsOf(path) : `${wordsOf(path)}${valueText(value, path)}`;
-    return `${what}: ${plainNames(plainRange(reason, path))}`;
+    return capital(`${what}: ${plainNames(plainRange(reason, path))}`);
   }
   m = /^option `([^`]+)` = (.*?): (.*)$/s.exec(msg);
   if (m) {
     const [, option, value, reason] = m;
     const path = /\(([^)]+)\)/.exec(option)?.[1] ?? null;
-    return `${wordsOf(option)}${valueText(value, path)}: ${plainNames(plainRange(reason, path))}`;
+    return capital(`${wordsOf(option)}${valueText(value, path)}: ${plainNames(plainRange(reason, path))}`);
   }
   m = /^scenario: (.*)$/s.exec(msg);
   if (m) return `The case could not be read: ${plainNames(m[1])}`;
-  const text = plainNames(msg);
-  return text.charAt(0).toUpperCase() + text.slice(1);
+  return capital(plainNames(msg));
 }
+
+const capital = (t) => t.charAt(0).toUpperCase() + t.slice(1);
 
 /**
  * A core error in the page's words: {id, text, precise} — the input it is about (or null),
@@ -251,7 +254,7 @@ export function plainMessage(msg) {
 export function explain(msg) {
   for (const [re, id, say] of PLAIN) {
     const m = re.exec(msg);
-    if (m) return { id: typeof id === 'function' ? id(m) : id, text: say(m), precise: msg };
+    if (m) return { id: typeof id === 'function' ? id(m) : id, text: plainNames(say(m)), precise: msg };
   }
   return { id: inputOf(msg), text: plainMessage(msg), precise: msg };
 }

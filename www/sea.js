@@ -125,7 +125,7 @@ export function checkOptions(o, ranges = PROBABILITY_RANGES) {
     const v = o[k];
     const whole = k === 'onsets' || k === 'seeds';
     if (typeof v !== 'number' || !Number.isFinite(v) || v < lo || v > hi || (whole && !Number.isInteger(v))) {
-      bad.push([k, `must be ${whole ? 'a whole number ' : ''}between ${lo.toLocaleString('en-GB')} and ${hi.toLocaleString('en-GB')}`]);
+      bad.push([k, `must be ${whole ? 'a whole number ' : ''}at least ${lo.toLocaleString('en-GB')} and at most ${hi.toLocaleString('en-GB')}`]);
     }
   }
   return bad;

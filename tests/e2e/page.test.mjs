@@ -528,7 +528,7 @@ test('small faults: sweep step 0 and knots "fast" get their message; nothing thr
   assert.match(await page.textContent('#speed-ms-msg'), /“fast” is not a number/);
   assert.equal(await page.getAttribute('#speed-kn', 'aria-invalid'), 'true');
   await page.fill('#speed-kn', '99');
-  assert.match(await page.textContent('#speed-ms-msg'), /V in knots must be between 0 and 58\.3 kn/);
+  assert.match(await page.textContent('#speed-ms-msg'), /V in knots must be at least 0 and at most 58\.3 kn/);
   await page.fill('#speed-kn', '10');
   assert.equal(await page.textContent('#speed-ms-msg'), '');
   assert.equal(scenarioOf(page.url()).speed_m_s, 10 * 1852 / 3600);

@@ -62,7 +62,8 @@ test('the core\'s errors in the page\'s words: the input, the limit and the fix'
     assert.match(x.text, re, x.precise);
     assert.doesNotMatch(x.text, /scenario field|`/, 'no developer notation');
   }
-  // A message with no plain wording yet keeps the core's, on its input.
+  // A message with no sentence of its own is said with the field's words, on its input (the
+  // core's own message kept as the precise one).
   assert.deepEqual(M.explain('scenario field `duration_s` = 1e6: must be at most 7200 s'),
-    { id: 'duration', text: 'scenario field `duration_s` = 1e6: must be at most 7200 s', precise: 'scenario field `duration_s` = 1e6: must be at most 7200 s' });
+    { id: 'duration', text: 'Run length after the onset 1,000,000: must be at most 7200 s', precise: 'scenario field `duration_s` = 1e6: must be at most 7200 s' });
 });

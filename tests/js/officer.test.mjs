@@ -94,5 +94,3 @@ test('the chart\'s areas a and b are the ones the core\'s weather criterion comp
   assert.ok(Math.abs(area(g.area_a) * rad / c.weather.area_a_m_rad - 1) < 5e-3, `a ${area(g.area_a) * rad} vs ${c.weather.area_a_m_rad}`);
   assert.ok(Math.abs(area(g.area_b) * rad / c.weather.area_b_m_rad - 1) < 5e-3, `b ${area(g.area_b) * rad} vs ${c.weather.area_b_m_rad}`);
 });
-  assert.equal(O.weatherGeometry(curve, null), null, 'no windage: nothing drawn');
-});

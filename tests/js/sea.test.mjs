@@ -39,7 +39,7 @@ test('the options are checked as the core checks them', () => {
   assert.deepEqual(S.checkOptions({ onsets: 50, seeds: 2, record_s: 600, confidence: 0.95 }), []);
   const bad = S.checkOptions({ onsets: 0, seeds: 1.5, record_s: 5, confidence: 1 });
   assert.deepEqual(bad.map(([k]) => k), ['onsets', 'seeds', 'record_s', 'confidence']);
-  assert.match(bad[1][1], /whole number between 1 and 1,000/);
+  assert.match(bad[1][1], /whole number at least 1 and at most 1,000/);
   // The ranges agree with the core's: the edges pass there and just outside do not.
   const sc = { sea_state: { hs_m: 2, tp_s: 9, component_count: 4, seed: 1 }, hydrodynamics: 'none' };
   for (const [k, [lo, hi]] of Object.entries(S.PROBABILITY_RANGES)) {

@@ -30,5 +30,5 @@ test('a range converted to a period swaps its ends; knots are exact', () => {
   assert.equal(U.convertedRangeText(r, 's'), 'at least 0.628 s');
   assert.ok(Math.abs(U.KNOT * 3600 - 1852) < 1e-12);
   const v = S.buildSchema(hw.schema().fields).byPath.get('speed_m_s');
-  assert.equal(U.convertedRangeText(U.convertRange(v, (x) => x / U.KNOT), 'kn'), 'between 0 and 58.3 kn');
+  assert.equal(U.convertedRangeText(U.convertRange(v, (x) => x / U.KNOT), 'kn'), 'at least 0 and at most 58.3 kn');
 });
