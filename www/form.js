@@ -14,6 +14,7 @@ import { readOfficer, writeOfficer, officerVisibility, DIMENSIONS } from './offi
 import { isCause } from './officer.js';
 import { readSea, writeSea, seaVisibility, seaInfo } from './sea-ui.js';
 import { updateSeaNeeds } from './sea-needs.js';
+import { plainNames } from './messages.js';
 
 const $ = (id) => document.getElementById(id);
 export const FILE_OPTION = '__file__';
@@ -541,7 +542,7 @@ export function updateInfo(f) {
   if (he) {
     $('moment-info').textContent = `lever ${fmt(he.lever_m, 3)} m · moment ${fmt(he.moment_kn_m, 0)} kN·m · `
       + `static ${fmt(he.static_angle_deg, 1)}° · dynamic ${fmt(he.dynamic_angle_deg, 1)}° (still-water energy balance)${onset}`
-      + (he.moment_cause ? ` · ${he.moment_cause}` : '');
+      + (he.moment_cause ? ` · ${plainNames(he.moment_cause)}` : '');
   } else {
     $('moment-info').textContent = onset.replace(/^ · /, '');
   }

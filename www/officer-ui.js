@@ -9,6 +9,8 @@ import {
   fieldId, LABELS, HINTS, FORM_LABELS, GROUPS, CAUSE_OPTIONS, causeFields, isCause, verdictOf,
 } from './officer.js';
 
+import { plainNames } from './messages.js';
+
 const $ = (id) => document.getElementById(id);
 export const DIMENSIONS = 'dimensions';
 
@@ -233,7 +235,7 @@ export function showCriteria(c, { error = null, stale = false, notRun = null } =
   fact('Vanishing angle', c.vanishing_angle_deg, '°', 1);
   const notes = $('criteria-notes');
   notes.replaceChildren();
-  for (const n of [...(c.notes || []), ...(c.weather?.notes || [])]) { const li = document.createElement('li'); li.textContent = n; notes.append(li); }
+  for (const n of [...(c.notes || []), ...(c.weather?.notes || [])]) { const li = document.createElement('li'); li.textContent = plainNames(n); notes.append(li); }
   drawCriteriaGz(c);
 }
 

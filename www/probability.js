@@ -10,7 +10,7 @@
 import { session } from './session.js';
 import { Engine, Pool, Cancelled } from './engine.js';
 import * as charts from './charts.js';
-import { explain, message } from './messages.js';
+import { explain, message, plainNames } from './messages.js';
 import { readForm, saveState, fmt } from './form.js';
 import { numberBox, caseCaption } from './results.js';
 import { checkOptions, PROBABILITY_RANGES, ROLL_STATS_RANGES } from './sea.js';
@@ -376,7 +376,7 @@ function show({ result: r, workers, seconds }) {
   }
   if (r.no_peak) lines.unshift(`${r.no_peak} branch${r.no_peak > 1 ? 'es' : ''} ended without a peak: the sample is the largest roll towards the moment.`);
   lines.push(`Realisations: the seed${r.seeds.length > 1 ? "s" : ""} ${r.seeds.join(', ')} of the sea (Hs ${fmt(r.sea_state.hs_m, 2)} m as discretised, ${r.sea_state.components} components); hydrodynamics: ${r.hydrodynamics}.`);
-  for (const t of lines) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
+  for (const t of lines) { const li = document.createElement('li'); li.textContent = plainNames(t); notes.append(li); }
 
   charts.draw('chart-prob-hist', { p: r }, EMPTY.hist);
   charts.draw('chart-prob-exceed', { p: r }, EMPTY.exceed);
@@ -396,6 +396,6 @@ function showRollStats(r) {
   numberBox(dl, 'Weibull shape', r.weibull.shape, '', { digits: 2 });
   const notes = $('rollstats-notes');
   notes.replaceChildren();
-  for (const t of [...r.notes, `hydrodynamics: ${r.hydrodynamics}`]) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
+  for (const t of [...r.notes, `hydrodynamics: ${r.hydrodynamics}`]) { const li = document.createElement('li'); li.textContent = plainNames(t); notes.append(li); }
   charts.draw('chart-rollstats', { r }, EMPTY.rollstats);
 }

@@ -10,6 +10,8 @@ import { lookup } from './glossary.js';
 import { rollBanner } from './officer.js';
 import { seaCaption } from './sea.js';
 
+import { plainNames } from './messages.js';
+
 const $ = (id) => document.getElementById(id);
 export const EMPTY = {
   roll: 'Run a simulation to see the roll time history',
@@ -113,7 +115,7 @@ export function showRollBanner(r) {
   banner.textContent = b.text;
   const cause = $('moment-cause');
   cause.hidden = !r.moment_cause;
-  cause.textContent = r.moment_cause ? `Heeling moment: ${r.moment_cause}` : '';
+  cause.textContent = r.moment_cause ? `Heeling moment: ${plainNames(r.moment_cause)}` : '';
 }
 
 export function showSim(r) {
@@ -146,7 +148,7 @@ export function showSim(r) {
   const notes = $('sim-notes');
   notes.replaceChildren();
   for (const n of [`hydrodynamics: ${r.hydrodynamics}`, ...r.notes]) {
-    const li = document.createElement('li'); li.textContent = n; notes.append(li);
+    const li = document.createElement('li'); li.textContent = plainNames(n); notes.append(li);
   }
   $('dl-csv').disabled = false;
   $('dl-json').disabled = false;
@@ -161,8 +163,7 @@ export function voidSim(reason) {
   session.sim = null;
   session.simCase = null;
   session.simStatics = null;
-  $('capsize-banner').hidden = true;
-  $('moment-cause').hidden = true;
+  for (const id of ['capsize-banner', 'moment-cause']) { $(id).hidden = true; $(id).textContent = ''; }
   $('sim-numbers').replaceChildren();
   $('sim-more').replaceChildren();
   $('sim-notes').replaceChildren();

@@ -187,6 +187,7 @@ function notComputed(why) {
   showCriteria(null, { notRun: why });
   offerWeatherTimeDomain(null);
   $('hull-name').textContent = '';
+  $('hull-info').textContent = '';
   const t = document.querySelector('#hydro-table tbody');
   t.replaceChildren();
   const tr = document.createElement('tr');
@@ -438,6 +439,9 @@ async function simulateCase(opts) {
     else {
       const id = showCoreError(message(e));
       voidSim(explain(message(e)).text);
+      // The statics and criteria shown, when of an earlier form, go too (this form's come
+      // with its statics, or say why not).
+      if (JSON.stringify(session.staticsCase) !== JSON.stringify(f.scenario)) notComputed('the last run of this case failed (see the message by the field).');
       if (id) $(id)?.focus?.();
     }
   } finally {

@@ -8,7 +8,7 @@
 // reaches the page.
 import { session } from './session.js';
 import { Engine, Cancelled } from './engine.js';
-import { explain, message } from './messages.js';
+import { explain, message, plainNames } from './messages.js';
 import { readForm, fmt } from './form.js';
 import { numberBox } from './results.js';
 
@@ -50,7 +50,7 @@ function show(r) {
   for (const [run, where] of [[r.still_water, 'In still water'], [r.wave, 'In the wave']]) {
     if (run) lines.push(`${where}${run.sea === 'still water' ? '' : ` (${run.sea})`}: ${run.angle_limits.summary}.`);
   }
-  for (const t of [...lines, ...r.notes]) { const li = document.createElement('li'); li.textContent = t; notes.append(li); }
+  for (const t of [...lines, ...r.notes]) { const li = document.createElement('li'); li.textContent = plainNames(t); notes.append(li); }
 }
 
 /** Wire the button and its Cancel (once, at start-up). */

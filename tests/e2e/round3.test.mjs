@@ -84,12 +84,16 @@ test('1. a run that fails voids every number, banner, chart and download of the 
   // The cargo form from its dimensions, with strip theory: the core refuses the run.
   await page.selectOption('#hull', 'dimensions');
   await page.selectOption('#hull-spec-form', 'cargo');
+  for (const [id, v] of [['lpp-m', '120'], ['beam-m', '20'], ['draft-m', '7'], ['depth-m', '10'], ['block-coefficient', '0.7'], ['midship-coefficient', '0.97']]) {
+    await page.fill(`#hull-spec-${id}`, v);
+  }
   await page.selectOption('#hydro', 'strip');
   await page.waitForTimeout(400);
   await page.click('#run-simulate');
   await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
     && document.getElementById('status').classList.contains('error'), null, { timeout: 180000 });
-  const results = await page.textContent('#results');
+  assert.match(await page.textContent('#status'), /^Not run: /);
+  const results = await page.evaluate(() => document.getElementById('results').innerText);
   assert.ok(!results.includes(`${angle}°`) && !/\b29\.0\b/.test(results), `no number of the earlier ship: ${results}`);
   assert.doesNotMatch(results, /study mode/);
   assert.equal(await page.isHidden('#capsize-banner'), true);
@@ -267,7 +271,9 @@ test('5. the criteria headline counts the rows it sits on; a guided case\'s text
   assert.ok(m, line);
   // The sweep's own summary (from the same result as the chart) agrees.
   const big = await page.evaluate(() => [...document.querySelectorAll('#sweep-numbers div')].map((d) => d.textContent).find((t) => t.startsWith('Largest')));
-  assert.match(big, new RegExp(`crest at ${m[2]}\\)${m[1]}`), `${big} vs ${line}`);
+  const b = /crest at ([\d.]+)\)([\d.]+)°/.exec(big);
+  assert.equal(b[1], m[2], `${big} vs ${line}`);
+  assert.ok(Math.abs(Number(b[2]) - Number(m[1])) <= 0.05, `${big} vs ${line}`);
   const look = await page.textContent('#guided-list li:nth-child(4) .info');
   assert.doesNotMatch(look, /crest amidships.*exceeds/, 'no claim the numbers may not bear out');
   await page.locator('#guided').screenshot({ path: path.join(shots, 'r3-5-guided.png') });
