@@ -160,6 +160,7 @@ export function showSim(r) {
  * `reason` is the page's sentence for the failure.
  */
 export function voidSim(reason) {
+  const had = !!session.sim;
   session.sim = null;
   session.simCase = null;
   session.simStatics = null;
@@ -170,7 +171,8 @@ export function voidSim(reason) {
   const empty = $('results-empty');
   empty.hidden = false;
   empty.classList.add('void');
-  empty.textContent = `No result for the inputs on the form: ${reason} The earlier run's numbers, charts and downloads were cleared, as they were of another case.`;
+  empty.textContent = `No result for the inputs on the form: ${reason}`
+    + (had ? ' The earlier run’s numbers, charts and downloads were cleared, as they were of another case.' : '');
   $('dl-csv').disabled = true;
   $('dl-json').disabled = !hasResults();
   drawSimCharts();
