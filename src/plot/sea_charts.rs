@@ -231,10 +231,32 @@ fn p_floor(n: usize) -> f64 {
 
 /// Tick labels of a log probability axis: 1, 0.1, 0.01, 1e-3, …
 fn p_label(v: &f64) -> String {
-    if *v >= 0.01 {
+    if *v == 0.0 {
+        "0".to_string()
+    } else if *v >= 0.01 {
         format!("{}", (v * 1000.0).round() / 1000.0)
     } else {
         format!("{v:.0e}")
+    }
+}
+
+/// A threshold's estimate in words for a legend: "40°: P = 0.12 (95 % interval 0.05 to
+/// 0.22)", or "40°: not exceeded in 120 samples, P at most 0.036" when no sample passed it.
+fn exceedance_words(label: &str, e: &crate::outputs::ExceedanceOut) -> String {
+    if e.exceed == 0 {
+        format!(
+            "{label}: not exceeded in {} samples, P at most {}",
+            e.n,
+            p_label(&e.upper)
+        )
+    } else {
+        format!(
+            "{label}: P = {} ({:.0} % interval {} to {})",
+            p_label(&e.probability),
+            100.0 * e.confidence,
+            p_label(&e.lower),
+            p_label(&e.upper)
+        )
     }
 }
 
@@ -360,33 +382,19 @@ pub fn draw_exceedance<DB: DrawingBackend>(
     ];
     for (k, a, name) in &marks {
         let e = &p.exceedance[*k];
-        entries.push((
-            Mark::Dot(threshold_colour(*k)),
-            format!(
-                "{name} {a:.1}°: {} [{}, {}]",
-                p_label(&e.probability),
-                p_label(&e.lower),
-                p_label(&e.upper)
-            ),
-        ));
+        // A threshold named by its angle ("40°") is not followed by the angle again.
+        let label = if name.ends_with('°') {
+            name.to_string()
+        } else {
+            format!("{name} {a:.1}°")
+        };
+        entries.push((Mark::Dot(threshold_colour(*k)), exceedance_words(&label, e)));
     }
     let beyond: Vec<String> = p
         .exceedance
         .iter()
         .filter(|e| e.threshold_deg < x0 || e.threshold_deg > x1)
-        .map(|e| {
-            if e.exceed == 0 {
-                format!("{} P ≤ {}", e.name, p_label(&e.upper))
-            } else {
-                format!(
-                    "{} P {} [{}, {}]",
-                    e.name,
-                    p_label(&e.probability),
-                    p_label(&e.lower),
-                    p_label(&e.upper)
-                )
-            }
-        })
+        .map(|e| exceedance_words(&e.name, e))
         .collect();
     // One entry each, so that the legend wraps between them on a narrow screen.
     for (i, b) in beyond.into_iter().enumerate() {

@@ -386,7 +386,16 @@ test('9. probability progress from the first second, and an estimate within 1.5Ã
   await page.fill('#prob-seeds', '2');
   await page.fill('#prob-record', '300');
   await page.click('#run-prob');
-  await page.waitForFunction(() => /s of about \d+ s/.test(document.getElementById('prob-progress-label').textContent), null, { timeout: 30000 });
+  // A run of more than a few seconds is asked about first: its question gives the estimate.
+  await page.waitForFunction(() => !document.getElementById('prob-ask').hidden
+    || /s of about \d+ s/.test(document.getElementById('prob-progress-label').textContent), null, { timeout: 60000 });
+  if (await page.isVisible('#prob-ask')) {
+    assert.match(await page.textContent('#prob-ask-text'), /about \d+ s/);
+    await page.click('#prob-ask-yes');
+  }
+  const clicked = Date.now();
+  await page.waitForFunction(() => /s of about \d+ s/.test(document.getElementById('prob-progress-label').textContent), null, { timeout: 5000 });
+  assert.ok(Date.now() - clicked < 1500, 'the progress line is there within the first second');
   const first = await page.evaluate(() => ({ label: document.getElementById('prob-progress-label').textContent, bar: document.getElementById('prob-progress').value }));
   await page.waitForFunction(() => document.getElementById('prob-progress-box').hidden, null, { timeout: 280000 });
   const statusAt = await page.textContent('#prob-status');

@@ -67,3 +67,12 @@ test('the core\'s errors in the page\'s words: the input, the limit and the fix'
   assert.deepEqual(M.explain('scenario field `duration_s` = 1e6: must be at most 7200 s'),
     { id: 'duration', text: 'Run length after the onset 1,000,000: must be at most 7200 s', precise: 'scenario field `duration_s` = 1e6: must be at most 7200 s' });
 });
+
+test('a core message about a sea-state field lands by that field, in plain words (the breaking limit of a sea)', () => {
+  // The wording of the core's check may change: any reason the core gives is routed by its field.
+  const hs = M.explain('scenario field `sea_state.hs_m` = 30: gives Hs/λp = 0.192 at Tp 10 s, above the breaking limit 1/7');
+  assert.equal(hs.id, 'sea-state-hs-m');
+  assert.doesNotMatch(hs.text, /`|sea_state|hs_m/);
+  assert.equal(M.explain('scenario field `sea_state.tp_s` = 10: is too short for Hs 30 m (steepness above 1/7)').id, 'sea-period');
+  assert.equal(M.explain('scenario field `sea_state.components[2].amplitude_m` = 9: is steeper than 1/7').id, 'sea-state-components');
+});
