@@ -182,7 +182,8 @@ test('3. the README\'s serve command serves the help and model pages the page li
   const port = 8182 + Math.floor(Math.random() * 50);
   // A fresh checkout has no rendered model page: serve.sh must make it.
   fs.rmSync(path.join(root, 'www/model.html'), { force: true });
-  const child = spawn(path.join(root, 'scripts/serve.sh'), [], {
+  // HEELWAVE_SERVE_SH: another serve script (an older one, to see the test fail on it).
+  const child = spawn(path.resolve(root, process.env.HEELWAVE_SERVE_SH || 'scripts/serve.sh'), [], {
     env: { ...process.env, HEELWAVE_PORT: String(port) }, detached: true, stdio: ['ignore', 'pipe', 'pipe'],
   });
   let log = '';

@@ -113,3 +113,22 @@ test('every label of the sea fields and the statistics has a glossary entry', ()
   assert.ok(named.length >= 3);
   for (const t of named) assert.equal(G.lookup(t)?.term, t, t);
 });
+
+test('the sea line\'s figures are the core\'s (seaFigures): λp = g Tp²/2π, Tp from Tz, Hs = 4√m0 of components', () => {
+  const sea = (o) => ({ sea_state: { spectrum: 'jonswap', hs_m: 4, tp_s: 10, tz_s: null, component_count: 32, seed: 1, heading_deg: 180, ...o } });
+  const f = hw.seaFigures(sea({}));
+  assert.equal(f.hs_m, 4);
+  assert.equal(f.tp_s, 10);
+  assert.ok(Math.abs(f.omega_p_rad_s - (2 * Math.PI) / 10) < 1e-12);
+  assert.ok(Math.abs(f.lambda_p_m - (9.81 * 100) / (2 * Math.PI)) < 1e-9, `λp ${f.lambda_p_m}`);
+  // The scenario's gravity, not a constant of the page.
+  const g = hw.seaFigures({ ...sea({}), water: { density_kg_m3: 1025, gravity_m_s2: 9.7 } });
+  assert.ok(Math.abs(g.lambda_p_m - (9.7 * 100) / (2 * Math.PI)) < 1e-9);
+  // ITTC (Bretschneider): Tp = 1.408 Tz (the moment ratio of the shape, to 3 digits).
+  const t = hw.seaFigures(sea({ spectrum: 'ittc', tp_s: null, tz_s: 7 }));
+  assert.ok(Math.abs(t.tp_s / 7 - 1.408) < 1e-3, `Tp/Tz ${t.tp_s / 7}`);
+  const c = hw.seaFigures({ sea_state: { spectrum: 'components', components: [{ amplitude_m: 1, omega_rad_s: 0.6, phase_deg: 0 }, { amplitude_m: 2, omega_rad_s: 0.8, phase_deg: 90 }], heading_deg: 180 } });
+  assert.ok(Math.abs(c.hs_m - 4 * Math.sqrt(2.5)) < 1e-12, `Hs ${c.hs_m}`);
+  assert.equal(c.tp_s, null);
+  assert.throws(() => hw.seaFigures({}), /no sea_state/);
+});
