@@ -603,9 +603,13 @@ test('help: what the page computes, a glossary of its terms, tooltips on the res
     assert.ok(x.title.length > 20, `tooltip of ${x.label}`);
     assert.ok(await page.$(x.link), `${x.label}: entry ${x.link}`);
   }
-  // "?" of the dynamic angle opens the help on its entry; the URL keeps the case.
+  // "?" of the dynamic angle opens its entry in place, beside the result; "All terms" opens
+  // the help on it; the URL keeps the case.
   const before = page.url();
   await page.click('#sim-numbers > div:first-child a.term');
+  assert.match(await page.textContent('#term-pop'), /first peak of the roll/);
+  assert.equal(await page.evaluate(() => document.getElementById('help').open), false);
+  await page.click('#term-pop a[href^="#g-"]');
   assert.equal(await page.evaluate(() => document.getElementById('help').open), true);
   assert.match(await page.textContent('#g-dynamic-angle'), /first peak of the roll/);
   assert.equal(page.url(), before);
