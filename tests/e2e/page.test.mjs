@@ -325,8 +325,9 @@ test('a copied link restores the case in a new page; a crafted link cannot injec
   const c = await openPage({ url: `${server.url}#s=${encodeURIComponent(JSON.stringify(evil))}&ui=%7B%22bad%22%3A1%7D` });
   await waitStatus(c.page, 'Simulation done');
   const notice = await c.page.textContent('#notice');
-  assert.match(notice, /unknown field `foo` ignored/);
-  assert.match(notice, /wave\.omega_rad_s: not a number/);
+  // In the form's words (the link's notes name the fields as the form labels them).
+  assert.match(notice, /unknown field foo ignored/);
+  assert.match(notice, /wave frequency ω: not a number/);
   assert.equal(await c.page.evaluate(() => document.querySelectorAll('main img, #notice img, #notice b').length), 0);
   assert.equal(await c.page.evaluate(() => window.__pwned), undefined);
   assert.equal(await c.page.inputValue('#hull'), 'dtmb5415');
