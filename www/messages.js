@@ -182,7 +182,8 @@ export function wordsOf(name) {
 /** Text of the core with its field and option names, flags and backticks in the form's words. */
 export function plainNames(text) {
   return String(text)
-    .replace(/`([^`]*)`/g, (m, q) => (WORDS[q.replace(/\[\d+\]/g, '[]')] ? inner(wordsOf(q)) : q))
+    // A quoted name in the form's words; quoted user text (a file's value, a name) in quotes.
+    .replace(/`([^`]*)`/g, (m, q) => (WORDS[q.replace(/\[\d+\]/g, '[]')] ? inner(wordsOf(q)) : `“${q}”`))
     .replace(/\b(sea_state\.components)\[\d+\]\.(\w+)/g, (m, a, b) => WORDS[`${a}[].${b}`] ?? wordsOf(b))
     .replace(NAME_RE, (m) => inner(wordsOf(m)))
     .replace(/ in the scenario\b/g, ' in the form')

@@ -326,7 +326,7 @@ test('a copied link restores the case in a new page; a crafted link cannot injec
   await waitStatus(c.page, 'Simulation done');
   const notice = await c.page.textContent('#notice');
   // In the form's words (the link's notes name the fields as the form labels them).
-  assert.match(notice, /unknown field foo ignored/);
+  assert.match(notice, /unknown field “foo” ignored/);
   assert.match(notice, /wave frequency ω: not a number/);
   assert.equal(await c.page.evaluate(() => document.querySelectorAll('main img, #notice img, #notice b').length), 0);
   assert.equal(await c.page.evaluate(() => window.__pwned), undefined);
@@ -988,7 +988,7 @@ test('analyses: GM in waves, roll spectrum, Mathieu chart and decay fit', { time
   await page.fill('#decay-csv', 't,roll\n0,1\n0.2,oops\n');
   await page.click('#run-decay');
   await page.waitForFunction(() => document.getElementById('decay-msg').textContent !== '');
-  assert.match(await page.textContent('#decay-msg'), /decay_csv.*line 3.*the roll `oops` is not a number/);
+  assert.match(await page.textContent('#decay-msg'), /^Decay record.*line 3.*the roll “oops” is not a number/);
   assert.equal(await page.getAttribute('#decay-csv', 'aria-invalid'), 'true');
   assert.equal(await page.isDisabled('#decay-use'), true);
   await page.locator('#panel-decay').screenshot({ path: path.join(shots, 'analyses-decay-bad-csv.png') });
