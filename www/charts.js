@@ -6,6 +6,7 @@
 // (pkg/), instantiated on this thread the first time one of them is drawn.
 import * as hw from './pkg/first/heelwave.js';
 import { compileExtras } from './engine.js';
+import { saveBlob } from './downloads.js';
 
 /** The whole module's glue once it is instantiated here (null before). */
 let whole = null;
@@ -77,6 +78,8 @@ export function draw(id, data, empty) {
   last.set(id, { data, empty });
   const canvas = document.getElementById(id);
   if (!canvas) return;
+  // What the chart says when it shows no data (also for readers and tests): its placeholder.
+  if (data) delete canvas.dataset.empty; else canvas.dataset.empty = empty;
   const scale = fit(canvas);
   if (scale === null) return; // hidden: drawn when shown
   if (!data) { placeholder(canvas, empty, scale); return; }
@@ -172,13 +175,3 @@ function wrap(ctx, text, width) {
   return [first, second.length < words.slice(i).join(' ').length ? `${second}…` : second];
 }
 
-export function saveBlob(blob, filename) {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = filename;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10000);
-}

@@ -10,6 +10,8 @@ import { lookup } from './glossary.js';
 import { rollBanner } from './officer.js';
 import { seaCaption } from './sea.js';
 
+import { plainNames } from './messages.js';
+
 const $ = (id) => document.getElementById(id);
 export const EMPTY = {
   roll: 'Run a simulation to see the roll time history',
@@ -113,11 +115,12 @@ export function showRollBanner(r) {
   banner.textContent = b.text;
   const cause = $('moment-cause');
   cause.hidden = !r.moment_cause;
-  cause.textContent = r.moment_cause ? `Heeling moment: ${r.moment_cause}` : '';
+  cause.textContent = r.moment_cause ? `Heeling moment: ${plainNames(r.moment_cause)}` : '';
 }
 
 export function showSim(r) {
   $('results-empty').hidden = true;
+  $('results-empty').classList.remove('void');
   showRollBanner(r);
   const dl = $('sim-numbers');
   dl.replaceChildren();
@@ -145,10 +148,40 @@ export function showSim(r) {
   const notes = $('sim-notes');
   notes.replaceChildren();
   for (const n of [`hydrodynamics: ${r.hydrodynamics}`, ...r.notes]) {
-    const li = document.createElement('li'); li.textContent = n; notes.append(li);
+    const li = document.createElement('li'); li.textContent = plainNames(n); notes.append(li);
   }
   $('dl-csv').disabled = false;
   $('dl-json').disabled = false;
+}
+
+/**
+ * The last run failed (or was refused by the core): the simulation shown before was another
+ * case's, so every number, banner, chart and download of it goes, and the card says why.
+ * `reason` is the page's sentence for the failure.
+ */
+export function voidSim(reason) {
+  const had = !!session.sim;
+  session.sim = null;
+  session.simCase = null;
+  session.simStatics = null;
+  for (const id of ['capsize-banner', 'moment-cause']) { $(id).hidden = true; $(id).textContent = ''; }
+  $('sim-numbers').replaceChildren();
+  $('sim-more').replaceChildren();
+  $('sim-notes').replaceChildren();
+  const empty = $('results-empty');
+  empty.hidden = false;
+  empty.classList.add('void');
+  empty.textContent = `No result for the inputs on the form: ${reason}`
+    + (had ? ' The earlier run’s numbers, charts and downloads were cleared, as they were of another case.' : '');
+  $('dl-csv').disabled = true;
+  $('dl-json').disabled = !hasResults();
+  drawSimCharts();
+  markStale(readForm());
+}
+
+/** Whether the page shows a result that "All results (JSON)" holds. */
+export function hasResults() {
+  return !!(session.sim || session.runs.length || session.probability || session.rollStats);
 }
 
 /** The wave profile of the last simulation, with the hull and floating of its own case. */
@@ -169,6 +202,13 @@ export function drawSimCharts() {
   charts.draw('chart-sea', sim?.sea_state ? { sim } : null, EMPTY.sea);
   if (wasHidden && !fig.hidden) charts.redraw('chart-sea');
   if (sim) drawProfile(); else charts.draw('chart-profile', null, EMPTY.profile);
+}
+
+/** The last sweep failed: the summary of the one before (another case) goes. */
+export function voidSweep() {
+  session.lastSweep = null;
+  $('sweep-summary').hidden = true;
+  $('sweep-numbers').replaceChildren();
 }
 
 export function showSweepSummary(r, name, seconds, workers) {
@@ -213,7 +253,7 @@ export function drawRuns() {
   });
   $('clear-runs').disabled = runs.length === 0;
   $('dl-sweep-csv').disabled = runs.length === 0;
-  $('dl-json').disabled = !session.sim && runs.length === 0;
+  $('dl-json').disabled = !hasResults();
 }
 
 /**

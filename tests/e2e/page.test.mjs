@@ -325,8 +325,9 @@ test('a copied link restores the case in a new page; a crafted link cannot injec
   const c = await openPage({ url: `${server.url}#s=${encodeURIComponent(JSON.stringify(evil))}&ui=%7B%22bad%22%3A1%7D` });
   await waitStatus(c.page, 'Simulation done');
   const notice = await c.page.textContent('#notice');
-  assert.match(notice, /unknown field `foo` ignored/);
-  assert.match(notice, /wave\.omega_rad_s: not a number/);
+  // In the form's words (the link's notes name the fields as the form labels them).
+  assert.match(notice, /unknown field “foo” ignored/);
+  assert.match(notice, /wave frequency ω: not a number/);
   assert.equal(await c.page.evaluate(() => document.querySelectorAll('main img, #notice img, #notice b').length), 0);
   assert.equal(await c.page.evaluate(() => window.__pwned), undefined);
   assert.equal(await c.page.inputValue('#hull'), 'dtmb5415');
@@ -528,7 +529,7 @@ test('small faults: sweep step 0 and knots "fast" get their message; nothing thr
   assert.match(await page.textContent('#speed-ms-msg'), /“fast” is not a number/);
   assert.equal(await page.getAttribute('#speed-kn', 'aria-invalid'), 'true');
   await page.fill('#speed-kn', '99');
-  assert.match(await page.textContent('#speed-ms-msg'), /V in knots must be between 0 and 58\.3 kn/);
+  assert.match(await page.textContent('#speed-ms-msg'), /V in knots must be at least 0 and at most 58\.3 kn/);
   await page.fill('#speed-kn', '10');
   assert.equal(await page.textContent('#speed-ms-msg'), '');
   assert.equal(scenarioOf(page.url()).speed_m_s, 10 * 1852 / 3600);
@@ -603,9 +604,13 @@ test('help: what the page computes, a glossary of its terms, tooltips on the res
     assert.ok(x.title.length > 20, `tooltip of ${x.label}`);
     assert.ok(await page.$(x.link), `${x.label}: entry ${x.link}`);
   }
-  // "?" of the dynamic angle opens the help on its entry; the URL keeps the case.
+  // "?" of the dynamic angle opens its entry in place, beside the result; "All terms" opens
+  // the help on it; the URL keeps the case.
   const before = page.url();
   await page.click('#sim-numbers > div:first-child a.term');
+  assert.match(await page.textContent('#term-pop'), /first peak of the roll/);
+  assert.equal(await page.evaluate(() => document.getElementById('help').open), false);
+  await page.click('#term-pop a[href^="#g-"]');
   assert.equal(await page.evaluate(() => document.getElementById('help').open), true);
   assert.match(await page.textContent('#g-dynamic-angle'), /first peak of the roll/);
   assert.equal(page.url(), before);
@@ -636,8 +641,8 @@ test('guided cases: one click loads the paper\'s case and runs it; the paper\'s 
   assert.equal(s.wave, null);
   const expected = hw.simulate(s).dynamic_angle_deg;
   const line = await page.textContent('#guided-still-result');
-  assert.match(line, /^paper: slightly under 30° \(< 30°\) · heelwave: (\d+\.\d\d)°$/);
-  assert.ok(Math.abs(Number(/heelwave: ([\d.]+)/.exec(line)[1]) - expected) < 0.006, `${line} vs ${expected}`);
+  assert.match(line, /^paper: slightly under 30° \(< 30°\) · heelwave: first peak (\d+\.\d\d)°, under the still-water energy balance 30\.00°/);
+  assert.ok(Math.abs(Number(/first peak ([\d.]+)/.exec(line)[1]) - expected) < 0.006, `${line} vs ${expected}`);
   assert.ok(expected < 30);
   // A sweep case: the following sea of Fig. 15, the peak over the crest positions.
   await page.click('#guided-following');
@@ -645,7 +650,7 @@ test('guided cases: one click loads the paper\'s case and runs it; the paper\'s 
   const f = scenarioOf(page.url());
   assert.equal(f.wave.heading_deg, 0);
   assert.equal(f.speed_m_s, 7.8);
-  assert.match(await page.textContent('#guided-following-result'), /^paper: peak ≈ 34° · heelwave: peak 3\d\.\d\d°$/);
+  assert.match(await page.textContent('#guided-following-result'), /^paper: peak ≈ 34° · heelwave: largest dynamic angle 3\d\.\d\d°/);
   assert.match(await page.textContent('#runs'), /following 7\.8 m\/s H=λ\/50/);
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: path.join(shots, 'guided.png') });
@@ -983,7 +988,7 @@ test('analyses: GM in waves, roll spectrum, Mathieu chart and decay fit', { time
   await page.fill('#decay-csv', 't,roll\n0,1\n0.2,oops\n');
   await page.click('#run-decay');
   await page.waitForFunction(() => document.getElementById('decay-msg').textContent !== '');
-  assert.match(await page.textContent('#decay-msg'), /decay_csv.*line 3.*the roll `oops` is not a number/);
+  assert.match(await page.textContent('#decay-msg'), /^Decay record.*line 3.*the roll “oops” is not a number/);
   assert.equal(await page.getAttribute('#decay-csv', 'aria-invalid'), 'true');
   assert.equal(await page.isDisabled('#decay-use'), true);
   await page.locator('#panel-decay').screenshot({ path: path.join(shots, 'analyses-decay-bad-csv.png') });

@@ -39,7 +39,7 @@ test('the options are checked as the core checks them', () => {
   assert.deepEqual(S.checkOptions({ onsets: 50, seeds: 2, record_s: 600, confidence: 0.95 }), []);
   const bad = S.checkOptions({ onsets: 0, seeds: 1.5, record_s: 5, confidence: 1 });
   assert.deepEqual(bad.map(([k]) => k), ['onsets', 'seeds', 'record_s', 'confidence']);
-  assert.match(bad[1][1], /whole number between 1 and 1,000/);
+  assert.match(bad[1][1], /whole number at least 1 and at most 1,000/);
   // The ranges agree with the core's: the edges pass there and just outside do not.
   const sc = { sea_state: { hs_m: 2, tp_s: 9, component_count: 4, seed: 1 }, hydrodynamics: 'none' };
   for (const [k, [lo, hi]] of Object.entries(S.PROBABILITY_RANGES)) {
@@ -112,4 +112,23 @@ test('every label of the sea fields and the statistics has a glossary entry', ()
   const named = [...html.matchAll(/data-term="([^"]+)"/g)].map((m) => m[1]);
   assert.ok(named.length >= 3);
   for (const t of named) assert.equal(G.lookup(t)?.term, t, t);
+});
+
+test('the sea line\'s figures are the core\'s (seaFigures): λp = g Tp²/2π, Tp from Tz, Hs = 4√m0 of components', () => {
+  const sea = (o) => ({ sea_state: { spectrum: 'jonswap', hs_m: 4, tp_s: 10, tz_s: null, component_count: 32, seed: 1, heading_deg: 180, ...o } });
+  const f = hw.seaFigures(sea({}));
+  assert.equal(f.hs_m, 4);
+  assert.equal(f.tp_s, 10);
+  assert.ok(Math.abs(f.omega_p_rad_s - (2 * Math.PI) / 10) < 1e-12);
+  assert.ok(Math.abs(f.lambda_p_m - (9.81 * 100) / (2 * Math.PI)) < 1e-9, `λp ${f.lambda_p_m}`);
+  // The scenario's gravity, not a constant of the page.
+  const g = hw.seaFigures({ ...sea({}), water: { density_kg_m3: 1025, gravity_m_s2: 9.7 } });
+  assert.ok(Math.abs(g.lambda_p_m - (9.7 * 100) / (2 * Math.PI)) < 1e-9);
+  // ITTC (Bretschneider): Tp = 1.408 Tz (the moment ratio of the shape, to 3 digits).
+  const t = hw.seaFigures(sea({ spectrum: 'ittc', tp_s: null, tz_s: 7 }));
+  assert.ok(Math.abs(t.tp_s / 7 - 1.408) < 1e-3, `Tp/Tz ${t.tp_s / 7}`);
+  const c = hw.seaFigures({ sea_state: { spectrum: 'components', components: [{ amplitude_m: 1, omega_rad_s: 0.6, phase_deg: 0 }, { amplitude_m: 2, omega_rad_s: 0.8, phase_deg: 90 }], heading_deg: 180 } });
+  assert.ok(Math.abs(c.hs_m - 4 * Math.sqrt(2.5)) < 1e-12, `Hs ${c.hs_m}`);
+  assert.equal(c.tp_s, null);
+  assert.throws(() => hw.seaFigures({}), /no sea_state/);
 });
