@@ -143,6 +143,7 @@ export function showSim(r) {
   numberBox(more, 'Wave length λ', r.wave_length_m, 'm');
   numberBox(more, 'Wave height H', r.wave_height_m, 'm', { digits: 2 });
   numberBox(more, 'Capsize angle', r.capsize_angle_deg, '°');
+  showDamping(more, r.damping);
   numberBox(more, 'Start-up until', r.settle_time_s, 's');
   numberBox(more, 'Integrator steps', `${r.stats.accepted_steps} (+${r.stats.rejected_steps} rejected)`, '', { text: true });
   const notes = $('sim-notes');
@@ -152,6 +153,39 @@ export function showSim(r) {
   }
   $('dl-csv').disabled = false;
   $('dl-json').disabled = false;
+}
+
+/** Words for the core's damping sources (`damping.source` of the outputs). */
+const DAMPING_SOURCES = {
+  given: 'as given on the form',
+  'hull file': 'from the hull file',
+  ikeda: 'estimated from the hull form (Ikeda’s component method)',
+  mixed: 'partly given, partly estimated',
+  none: 'none: it could not be estimated',
+};
+
+/**
+ * The roll damping the run used, beside the roll: α and β with where they come from, and for
+ * Ikeda's estimate its components' shares of the equivalent damping at the reference roll
+ * amplitude (the core's `damping` object; absent when it is the hull file's, as for the
+ * built-in hulls, whose α and β are then those of the hull file).
+ */
+function showDamping(dl, d) {
+  if (!d) {
+    numberBox(dl, 'Roll damping', 'from the hull file (α and β of its particulars)', '', { text: true });
+    return;
+  }
+  numberBox(dl, 'Roll damping α', d.alpha_per_s, '1/s', { digits: 4 });
+  numberBox(dl, 'Roll damping β', d.beta_per_rad, '1/rad', { digits: 4 });
+  numberBox(dl, 'Roll damping from', DAMPING_SOURCES[d.source] ?? d.source, '', { text: true });
+  const c = d.ikeda?.components;
+  if (!c) return;
+  const parts = [['friction', c.friction], ['wave making', c.wave], ['eddies', c.eddy], ['lift', c.lift],
+    ['bilge keels', c.bilge_keel_normal + c.bilge_keel_hull_pressure]];
+  const total = parts.reduce((a, [, v]) => a + v, 0);
+  if (!(total > 0)) return;
+  const text = parts.filter(([, v]) => v > 0).map(([n, v]) => `${n} ${Math.round(100 * v / total)} %`).join(', ');
+  numberBox(dl, `Damping at ${fmt(d.ikeda.reference_amplitude_deg, 0)}° roll`, text, '', { text: true });
 }
 
 /**

@@ -81,13 +81,16 @@ test('1. a run that fails voids every number, banner, chart and download of the 
   const angle = /dynamic angle ([\d.]+)°/.exec(await page.textContent('#status'))[1];
   assert.ok(before.includes(angle), `the Results card shows ${angle}°`);
   assert.equal(await page.isDisabled('#dl-csv'), false);
-  // The cargo form from its dimensions, with strip theory: the core refuses the run.
+  // Another ship from its dimensions, with radiation memory but no radiation coefficients
+  // to fit it to: the core refuses the run. (This test first used the cargo form with strip
+  // theory, which the core refused until issue 26 made strip theory cut every form.)
   await page.selectOption('#hull', 'dimensions');
   await page.selectOption('#hull-spec-form', 'cargo');
   for (const [id, v] of [['lpp-m', '120'], ['beam-m', '20'], ['draft-m', '7'], ['depth-m', '10'], ['block-coefficient', '0.7'], ['midship-coefficient', '0.97']]) {
     await page.fill(`#hull-spec-${id}`, v);
   }
-  await page.selectOption('#hydro', 'strip');
+  await page.selectOption('#hydro', 'none');
+  await page.selectOption('#radiation', 'memory');
   await page.waitForTimeout(400);
   await page.click('#run-simulate');
   await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
@@ -406,5 +409,33 @@ test('9. probability progress from the first second, and an estimate within 1.5�
   assert.ok(first.bar > 0 || /simulating the records/.test(first.label), `progress from the start: ${first.label}`);
   assert.ok(measured / said < 1.5 && said / measured < 1.5, `estimated about ${said} s, took ${measured} s`);
   await page.locator('#panel-prob').screenshot({ path: path.join(shots, 'r3-9-probability-done.png') });
+  await done();
+});
+
+// ---------------------------------------------------------------- issue 26: the damping
+test('the roll damping a run used is shown beside the roll: the hull file\'s, or Ikeda\'s estimate for a ship from its dimensions', { timeout: 240000 }, async () => {
+  const { page, done } = await openPage();
+  await waitStatus(page, 'Simulation done');
+  assert.match(await page.textContent('#sim-more'), /Roll damping\s*from the hull file/);
+  await page.selectOption('#hull', 'dimensions');
+  await page.selectOption('#hull-spec-form', 'cargo');
+  for (const [id, v] of [['lpp-m', '120'], ['beam-m', '20'], ['draft-m', '7'], ['depth-m', '10'], ['block-coefficient', '0.7'], ['midship-coefficient', '0.98']]) {
+    await page.fill(`#hull-spec-${id}`, v);
+  }
+  await page.selectOption('#hydro', 'none');
+  await page.waitForTimeout(400);
+  await page.click('#run-simulate');
+  await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
+    && /^Simulation done/.test(document.getElementById('status').textContent), null, { timeout: 180000 });
+  const more = await page.textContent('#sim-more');
+  assert.match(more, /Ikeda/, more);
+  const alpha = Number(/Roll damping α\s*([\d.]+)/.exec(more)?.[1]);
+  assert.ok(alpha > 0, `a nonzero α: ${more}`);
+  assert.match(more, /friction \d+ %.*eddies \d+ %/, more);
+  await page.locator('#sim-more').scrollIntoViewIfNeeded();
+  await shot(page, 'r3-damping-desktop');
+  await page.setViewportSize(PHONE);
+  await page.locator('#sim-more').scrollIntoViewIfNeeded();
+  await shot(page, 'r3-damping-phone');
   await done();
 });
