@@ -2,14 +2,9 @@
 # Build the static site into one folder (default dist/site/, wasm-pack.toml [site]) that any static
 # host serves, at its root or under a sub-path (every URL in it is relative):
 #   index.html, the page's scripts and styles, model.html (docs/model.md rendered: the help
-<<<<<<< HEAD
-#   links into it), pkg/ (the wasm module, through wasm-opt unless
-#   wasm-pack.toml says "off", and its glue), the workers' script, hulls/ (the built-in hulls as
-=======
 #   links into it), pkg/ (the whole wasm module, through wasm-opt unless
 #   wasm-pack.toml says "off", and its glue) and pkg/first/ (the module the page loads first, the
 #   same way), the workers' script, hulls/ (the built-in hulls as
->>>>>>> wasmsize
 #   files), icons/, manifest.webmanifest, sw.js (the service worker, stamped with the build's
 #   id and file list) and build.json.
 #
