@@ -1,172 +1,52 @@
-//! The `heelwave` command line: a thin door onto `heelwave::api`. Each command reads a
-//! scenario (path, `-` for stdin, omitted for `{}`), prints one JSON document on stdout (or
-//! CSV with `--csv`: array fields as columns; `mathieu` refuses it), and on bad input prints a
-//! one-line error on stderr, naming the scenario field or the option, and exits 1. The
-//! options' defaults are the api's (`api::SweepRequest::default()`, …), not repeated here.
-//! Depends on: clap, serde_json, the `heelwave` library.
+//! The `heelwave` command line: a thin door onto the command table (`heelwave::commands`).
+//! Each scenario command is made from its table entry (`scenario_subcommand`: a flag per
+//! option, typed by its kind, its help from the description, unit and default): it reads a
+//! scenario (path, `-` for stdin, omitted for `{}`), turns the flags given into the entry's
+//! options object, runs the entry and prints one JSON document on stdout (or CSV with `--csv`:
+//! array fields as columns; the table's JSON-only commands refuse it); on bad input it prints
+//! a one-line error on stderr, naming the scenario field or the flag, and exits 1. The
+//! commands without a scenario (`decay-fit`, `batch`, `make-hulls`, `reproduce`) are written
+//! out here. No default is repeated here: the table's are shown and used.
+//! Depends on: clap, serde_json, the `heelwave` library (`commands`, `api`, `batch`, `hull`,
+//! `input`, `reproduce`).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
-    use clap::{Parser, Subcommand};
-    use heelwave::analysis::gm_wave::WavePressure;
+    use clap::builder::ValueParser;
+    use clap::parser::ValueSource;
+    use clap::{Arg, ArgAction, ArgMatches, CommandFactory, FromArgMatches, Parser, Subcommand};
     use heelwave::api;
+    use heelwave::commands::{self, OptionKind, OptionSpec};
     use heelwave::scenario::Scenario;
     use heelwave::{Error, Result};
+    use serde_json::Value;
     use std::process::ExitCode;
 
     #[derive(Parser)]
     #[command(
         name = "heelwave",
         version,
-        about = "Dynamic roll angle of a ship under a sudden heeling moment in head and following waves"
+        about = "Dynamic roll angle of a ship under a sudden heeling moment in head and following waves",
+        subcommand_required = true,
+        arg_required_else_help = true
     )]
     struct Cli {
         /// Work limit (s of computing on the reference core): a command whose estimated
         /// cost is larger is refused before it starts.
         #[arg(long, global = true, default_value_t = heelwave::budget::DEFAULT_LIMIT_S)]
         work_limit: f64,
+        /// The commands that take no scenario, written out here; the scenario commands are
+        /// the command table's (`scenario_subcommand`).
         #[command(subcommand)]
-        command: Command,
+        command: Option<Other>,
     }
 
     #[derive(Subcommand)]
-    enum Command {
-        /// Free-floating equilibrium and the hydrostatic table.
-        Hydrostatics(Common),
-        /// Still-water GZ curve with free sinkage and trim.
-        Gz {
-            #[command(flatten)]
-            common: Common,
-            /// Largest heel (deg).
-            #[arg(long, default_value_t = api::GzRequest::default().heel_max_deg)]
-            heel_max: f64,
-            /// Heel step (deg).
-            #[arg(long, default_value_t = api::GzRequest::default().heel_step_deg)]
-            heel_step: f64,
-        },
-        /// Heeling lever (given or sized for the target dynamic angle) and its angles.
-        Heeling(Common),
-        /// Time-domain simulation: the roll response to the heeling moment.
-        Simulate {
-            #[command(flatten)]
-            common: Common,
-            /// Also export the loads by origin (pressure, radiation, diffraction, roll
-            /// damping, control) at every output sample: `loads` in the JSON.
-            #[arg(long)]
-            loads: bool,
-        },
-        /// In an irregular sea (`sea_state`): the probability that the moment, switched on at
-        /// a random instant, rolls the ship past 30°, 40°, the deck edge, downflooding or
-        /// the vanishing angle, with Clopper–Pearson intervals.
-        Probability {
-            #[command(flatten)]
-            common: Common,
-            /// Onsets on each realisation.
-            #[arg(long, default_value_t = api::ProbabilityRequest::default().onsets)]
-            onsets: usize,
-            /// Realisations: the scenario's sea_state.seed and the next ones.
-            #[arg(long, default_value_t = api::ProbabilityRequest::default().seeds)]
-            seeds: usize,
-            /// Length of each realisation after the start-up (s), over which the onsets
-            /// are drawn.
-            #[arg(long, default_value_t = api::ProbabilityRequest::default().record_s)]
-            record: f64,
-            /// A further threshold (deg); repeat for more.
-            #[arg(long)]
-            threshold: Vec<f64>,
-            /// Downflooding angle (deg), a threshold; default: the scenario's
-            /// criteria.downflooding_angle_deg, if given.
-            #[arg(long)]
-            downflooding: Option<f64>,
-            /// Confidence level of the intervals.
-            #[arg(long, default_value_t = api::ProbabilityRequest::default().confidence)]
-            confidence: f64,
-        },
-        /// In an irregular sea without the moment: roll maxima, their Rayleigh and Weibull
-        /// fits and the most probable largest roll in an hour.
-        RollStats {
-            #[command(flatten)]
-            common: Common,
-            /// Realisations: the scenario's sea_state.seed and the next ones.
-            #[arg(long, default_value_t = api::RollStatsRequest::default().seeds)]
-            seeds: usize,
-            /// Length of each realisation after the start-up (s).
-            #[arg(long, default_value_t = api::RollStatsRequest::default().record_s)]
-            record: f64,
-        },
-        /// Dynamic angle against the crest position at the moment's onset.
-        Sweep {
-            #[command(flatten)]
-            common: Common,
-            /// Crest positions FROM:TO:STEP (x/Lpp).
-            #[arg(long, default_value_t = crest_text(&api::SweepRequest::default()))]
-            crest: String,
-            /// Stop each run after its first swing (the dynamic angle); max roll is then the first swing's.
-            #[arg(long)]
-            first_swing: bool,
-        },
-        /// Quasi-static GM on the scenario's wave against crest position.
-        GmWave {
-            #[command(flatten)]
-            common: Common,
-            /// Crest positions FROM:TO:STEP (x/Lpp).
-            #[arg(long, default_value_t = crest_text(&api::GmWaveRequest::default()))]
-            crest: String,
-            /// Pressure on the hull: `hydrostatic` below the local surface, or `stretched`
-            /// (the time domain's, with the Smith effect).
-            #[arg(long, default_value = "hydrostatic")]
-            pressure: String,
-        },
-        /// Radiation and excitation coefficients against wave frequency.
-        Coefficients {
-            #[command(flatten)]
-            common: Common,
-            /// Wave frequencies FROM:TO:STEP (rad/s).
-            #[arg(long, default_value_t = omega_text(&api::OmegaRange::default()))]
-            omega: String,
-        },
-        /// Heave and pitch RAOs: linear, and with --time-domain from simulations.
-        Rao {
-            #[command(flatten)]
-            common: Common,
-            /// Wave frequencies FROM:TO:STEP (rad/s).
-            #[arg(long, default_value_t = omega_text(&api::OmegaRange::default()))]
-            omega: String,
-            /// Also read the RAOs off time-domain simulations.
-            #[arg(long)]
-            time_domain: bool,
-        },
-        /// Amplitude spectrum of the transient roll after the onset.
-        Spectrum(Common),
-        /// Ince–Strutt chart with the ship's operating point in the scenario's wave (JSON only:
-        /// the chart is a grid, not columns).
-        Mathieu {
-            #[command(flatten)]
-            common: Common,
-            /// Pressure on the hull of the GM in the wave: `hydrostatic` below the local
-            /// surface, or `stretched` (the time domain's, with the Smith effect).
-            #[arg(long, default_value = "hydrostatic")]
-            pressure: String,
-        },
+    enum Other {
         /// Fit linear and quadratic roll damping to a decay record (CSV: t s, roll deg).
         DecayFit {
             /// CSV file, `-` for standard input.
             record: String,
-        },
-        /// GZ curve on the scenario's wave with its crest at heeling.crest_position.
-        GzWave {
-            #[command(flatten)]
-            common: Common,
-            /// Largest heel (deg).
-            #[arg(long, default_value_t = api::GzRequest::IN_WAVE.heel_max_deg)]
-            heel_max: f64,
-            /// Heel step (deg).
-            #[arg(long, default_value_t = api::GzRequest::IN_WAVE.heel_step_deg)]
-            heel_step: f64,
-            /// Pressure on the hull: `hydrostatic` below the local surface, or `stretched`
-            /// (the time domain's, with the Smith effect).
-            #[arg(long, default_value = "hydrostatic")]
-            pressure: String,
         },
         /// Run a campaign: JSON Lines of cases (`docs/interface.md`, "Batch") from INPUT, one
         /// JSON line per case on standard output in input order, on every core.
@@ -180,19 +60,6 @@ mod cli {
             /// between cases with the same hull and loading: the same output, slower.
             #[arg(long)]
             no_shared_setup: bool,
-        },
-        /// Verdicts of the stability rules on the scenario's loading: IS Code 2008 Part A 2.2,
-        /// 2.3 and 3.1, and the Level 1 checks of the second generation criteria (JSON only).
-        Criteria {
-            #[command(flatten)]
-            common: Common,
-            /// Exit with status 3 when any verdict fails (the JSON is printed all the same).
-            #[arg(long)]
-            strict: bool,
-            /// Also run the weather criterion's scenario in the time domain, in still water
-            /// and in the scenario's wave.
-            #[arg(long)]
-            time_domain: bool,
         },
         /// Regenerate the shipped hull files in hulls/ from the source data in hulls/source/dtmb5415.
         MakeHulls {
@@ -214,13 +81,282 @@ mod cli {
         },
     }
 
-    #[derive(clap::Args)]
-    struct Common {
-        /// Scenario JSON file, `-` for standard input; omitted means `{}`.
-        scenario: Option<String>,
-        /// Print CSV instead of JSON (arrays as columns).
-        #[arg(long)]
-        csv: bool,
+    /// A flag of a scenario command: one option of the table, or the consecutive options that
+    /// share it and take their values together (`--crest FROM:TO:STEP` sets `from`, `to` and
+    /// `step`).
+    struct Flag {
+        /// The flag without its dashes: the argument's id and long name.
+        name: &'static str,
+        /// The options it sets, in the table's order.
+        specs: Vec<&'static OptionSpec>,
+    }
+
+    impl Flag {
+        /// Whether it takes `A:B:C` for several options.
+        fn is_range(&self) -> bool {
+            self.specs.len() > 1
+        }
+
+        /// The value's placeholder: `FROM:TO:STEP` of a range, else the flag in capitals.
+        fn value_name(&self) -> String {
+            let names: Vec<String> = if self.is_range() {
+                self.specs.iter().map(|s| s.key.to_uppercase()).collect()
+            } else {
+                vec![self.name.replace('-', "_").to_uppercase()]
+            };
+            names.join(":")
+        }
+
+        /// The default as the flag takes it (`0:1:0.05`), if the option has one.
+        fn default_text(&self, defaults: &Value) -> Option<String> {
+            let texts: Option<Vec<String>> = self
+                .specs
+                .iter()
+                .map(|s| match defaults.get(s.key)? {
+                    Value::String(t) => Some(t.clone()),
+                    Value::Number(n) => Some(match n.as_u64() {
+                        Some(u) => u.to_string(),
+                        None => n.as_f64()?.to_string(),
+                    }),
+                    _ => None,
+                })
+                .collect();
+            texts.map(|t| t.join(":"))
+        }
+
+        /// Its help: the options' descriptions, the form of a range, the unit, and what a
+        /// negated flag does.
+        fn help(&self) -> String {
+            let s = self.specs[0];
+            let said: Vec<&str> = self.specs.iter().map(|s| s.description).collect();
+            let mut help = said.join(", ");
+            if self.is_range() {
+                help = format!("{help}, as {}", self.value_name());
+            }
+            if !s.unit.is_empty() {
+                help = format!("{help}, in {}", s.unit);
+            }
+            if s.negated {
+                help = format!("{help} [this flag: {} = false]", s.key);
+            }
+            let mut chars = help.chars();
+            match chars.next() {
+                Some(c) => c.to_uppercase().chain(chars).collect(),
+                None => help,
+            }
+        }
+    }
+
+    /// The flags of a command, in the table's order.
+    fn flags(entry: &'static commands::Command) -> Vec<Flag> {
+        let mut out: Vec<Flag> = Vec::new();
+        for s in entry.options.iter().filter(|s| !s.flag.is_empty()) {
+            let name = s.flag.trim_start_matches('-');
+            match out.last_mut() {
+                Some(f) if f.name == name => f.specs.push(s),
+                _ => out.push(Flag {
+                    name,
+                    specs: vec![s],
+                }),
+            }
+        }
+        out
+    }
+
+    /// Text made to live as long as the command line's definition (clap keeps `&'static str`
+    /// defaults); a few bytes, once a run.
+    fn leak(text: String) -> &'static str {
+        Box::leak(text.into_boxed_str())
+    }
+
+    /// Parse a number of a flag, finite, refused in the user's words (the unit and an example).
+    fn number_parser(unit: &'static str, example: Option<String>) -> ValueParser {
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" in {unit}")
+        };
+        let eg = example.map(|e| format!(", e.g. {e}")).unwrap_or_default();
+        let why = format!("must be a number{unit}{eg}");
+        ValueParser::new(move |t: &str| match t.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(why.clone()),
+        })
+    }
+
+    /// Parse a whole number of a flag, refused in the user's words.
+    fn integer_parser(example: Option<String>) -> ValueParser {
+        let eg = example.map(|e| format!(", e.g. {e}")).unwrap_or_default();
+        let why = format!("must be a whole number{eg}");
+        ValueParser::new(move |t: &str| t.trim().parse::<u64>().map_err(|_| why.clone()))
+    }
+
+    /// The argument of a flag: typed by the option's kind, its help from the description,
+    /// the unit and the default.
+    fn flag_arg(f: &Flag, defaults: &Value) -> Arg {
+        let s = f.specs[0];
+        let default = f.default_text(defaults);
+        let arg = Arg::new(f.name)
+            .long(f.name)
+            .help(f.help())
+            .value_name(leak(f.value_name()));
+        let arg = match (f.is_range(), s.kind) {
+            (false, OptionKind::Boolean) => return arg.action(ArgAction::SetTrue),
+            (true, _) | (false, OptionKind::Text) => arg,
+            (false, OptionKind::Number) => arg.value_parser(number_parser(s.unit, default.clone())),
+            (false, OptionKind::Integer) => arg.value_parser(integer_parser(default.clone())),
+            (false, OptionKind::Numbers) => {
+                let arg = arg.value_parser(number_parser(s.unit, None));
+                return arg
+                    .action(ArgAction::Append)
+                    .help(f.help() + "; repeat for more");
+            }
+        };
+        match default {
+            Some(d) => arg.default_value(leak(d)),
+            None => arg,
+        }
+    }
+
+    /// The subcommand of a command of the table: the scenario, `--csv`, an argument per flag
+    /// of its options, and `criteria`'s `--strict` (an exit status: the table has no
+    /// counterpart).
+    fn scenario_subcommand(entry: &'static commands::Command) -> clap::Command {
+        let csv = if entry.csv() {
+            "Print CSV instead of JSON (arrays as columns)"
+        } else {
+            "Refused: the result is JSON only (a grid or rows, not columns)"
+        };
+        let mut cmd = clap::Command::new(entry.name)
+            .about(entry.summary)
+            .arg(
+                Arg::new("scenario")
+                    .value_name("SCENARIO")
+                    .help("Scenario JSON file, `-` for standard input; omitted means `{}`"),
+            )
+            .arg(
+                Arg::new("csv")
+                    .long("csv")
+                    .action(ArgAction::SetTrue)
+                    .help(csv),
+            );
+        let defaults = (entry.defaults)();
+        for f in flags(entry) {
+            cmd = cmd.arg(flag_arg(&f, &defaults));
+        }
+        if entry.name == "criteria" {
+            cmd = cmd.arg(
+                Arg::new("strict")
+                    .long("strict")
+                    .action(ArgAction::SetTrue)
+                    .help("Exit with status 3 when any verdict fails (the JSON is printed all the same)"),
+            );
+        }
+        cmd
+    }
+
+    /// The options object of the flags given (the others keep the table's defaults): a
+    /// range's `FROM:TO:STEP` read here, so its error names the flag and the form.
+    fn options_of(entry: &'static commands::Command, m: &ArgMatches) -> Result<Value> {
+        let defaults = (entry.defaults)();
+        let mut o = serde_json::Map::new();
+        for f in flags(entry) {
+            if m.value_source(f.name) != Some(ValueSource::CommandLine) {
+                continue;
+            }
+            let s = f.specs[0];
+            let key = s.key.to_string();
+            let flag = format!("--{}", f.name);
+            if f.is_range() {
+                let text = m.get_one::<String>(f.name).map_or("", String::as_str);
+                let example = f.default_text(&defaults).unwrap_or_default();
+                let parts = range_of(&flag, text, f.specs.len(), &example)?;
+                for (s, v) in f.specs.iter().zip(parts) {
+                    o.insert(s.key.to_string(), v.into());
+                }
+                continue;
+            }
+            let v: Value = match s.kind {
+                OptionKind::Boolean => (!s.negated).into(),
+                OptionKind::Number => m.get_one::<f64>(f.name).copied().into(),
+                OptionKind::Integer => m.get_one::<u64>(f.name).copied().into(),
+                OptionKind::Numbers => m
+                    .get_many::<f64>(f.name)
+                    .map(|v| v.copied().collect::<Vec<f64>>())
+                    .into(),
+                OptionKind::Text => m.get_one::<String>(f.name).cloned().into(),
+            };
+            o.insert(key, v);
+        }
+        Ok(Value::Object(o))
+    }
+
+    /// An option's error said with the flag that set it: the table's `options (crest.to)`
+    /// becomes `--crest (crest.to)` (the field's last part is the option's key).
+    fn flag_names(e: Error, entry: &'static commands::Command) -> Error {
+        let Error::InvalidOption {
+            option,
+            value,
+            reason,
+        } = e
+        else {
+            return e;
+        };
+        let field = option
+            .strip_prefix("options (")
+            .and_then(|f| f.strip_suffix(')'));
+        let flag = field.and_then(|field| {
+            let key = field.rsplit('.').next().unwrap_or(field);
+            let spec = entry.options.iter().find(|s| s.key == key)?;
+            (!spec.flag.is_empty()).then(|| format!("{} ({field})", spec.flag))
+        });
+        Error::InvalidOption {
+            option: flag.unwrap_or(option),
+            value,
+            reason,
+        }
+    }
+
+    /// Run a command of the table: its scenario read first (stdin with `-`, so a writer is
+    /// never cut off by an early exit), `--csv` refused for a JSON-only result, then the
+    /// options; status 3 for `criteria --strict` when a verdict fails.
+    fn run_scenario_command(entry: &'static commands::Command, m: &ArgMatches) -> Result<ExitCode> {
+        let scenario = read_scenario(&m.get_one::<String>("scenario").cloned())?;
+        let csv = m.get_flag("csv");
+        if csv && !entry.csv() {
+            return Err(Error::option(
+                "--csv",
+                entry.name,
+                format!(
+                    "{} writes JSON only (its result is a grid, not columns)",
+                    entry.name
+                ),
+            ));
+        }
+        let options = options_of(entry, m)?;
+        let reader: &dyn Fn(&str) -> Result<Vec<u8>> = &heelwave::hull::read_hull_file;
+        let context = commands::Context {
+            read: Some(reader),
+            shared: None,
+        };
+        let out = (entry.run)(&scenario, &options, &context).map_err(|e| flag_names(e, entry))?;
+        print(&out, csv)?;
+        let strict = entry.name == "criteria" && m.get_flag("strict");
+        if strict && out["all_pass"] == Value::Bool(false) {
+            let failed: Vec<String> = out["rows"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter(|r| r["pass"] == Value::Bool(false))
+                .map(|r| {
+                    let text = |k: &str| r[k].as_str().unwrap_or_default().to_string();
+                    format!("{} {}", text("clause"), text("quantity"))
+                })
+                .collect();
+            eprintln!("heelwave: criteria --strict: failed: {}", failed.join("; "));
+            return Ok(ExitCode::from(3));
+        }
+        Ok(ExitCode::SUCCESS)
     }
 
     /// Read a file with a size cap (refused once the cap is passed, naming file and cap).
@@ -250,39 +386,6 @@ mod cli {
             ))
         })?;
         Ok(heelwave::input::strip_bom(&text).to_string())
-    }
-
-    /// The request fields of `probability` and `roll-stats` and the options that set them.
-    const PROBABILITY_OPTIONS: &[(&str, &str)] = &[
-        ("onsets", "--onsets"),
-        ("seeds", "--seeds"),
-        ("record_s", "--record"),
-        ("thresholds_deg", "--threshold"),
-        ("downflooding_deg", "--downflooding"),
-        ("confidence", "--confidence"),
-    ];
-
-    /// A request field's error said with the option that set it: `--record (record_s)`.
-    fn option_names(e: Error, options: &[(&str, &str)]) -> Error {
-        match e {
-            Error::InvalidField {
-                field,
-                value,
-                reason,
-            } => match options.iter().find(|(f, _)| *f == field) {
-                Some((f, o)) => Error::InvalidOption {
-                    option: format!("{o} ({f})"),
-                    value,
-                    reason,
-                },
-                None => Error::InvalidField {
-                    field,
-                    value,
-                    reason,
-                },
-            },
-            other => other,
-        }
     }
 
     /// Print a serde value as JSON, or as CSV: array fields become columns (padded), scalars
@@ -353,230 +456,57 @@ mod cli {
         s
     }
 
-    /// `FROM:TO:STEP` of a sweep request, as its option takes it.
-    fn crest_text(r: &api::SweepRequest) -> String {
-        format!("{}:{}:{}", r.from, r.to, r.step)
-    }
-
-    /// `FROM:TO:STEP` of a frequency range, as its option takes it.
-    fn omega_text(r: &api::OmegaRange) -> String {
-        format!("{}:{}:{}", r.from, r.to, r.step)
-    }
-
-    /// Parse the `FROM:TO:STEP` of `option` (named in the error, with `example`).
-    fn range_of(option: &str, text: &str, example: &str) -> Result<(f64, f64, f64)> {
+    /// Parse the `FROM:TO:STEP` of `option` into its `n` numbers (named in the error, with
+    /// `example`).
+    fn range_of(option: &str, text: &str, n: usize, example: &str) -> Result<Vec<f64>> {
         let parts: Vec<&str> = text.split(':').collect();
-        let nums: Vec<f64> = parts.iter().filter_map(|p| p.trim().parse().ok()).collect();
-        match nums[..] {
-            [from, to, step] if parts.len() == 3 => Ok((from, to, step)),
-            _ => Err(Error::option(
-                option,
-                text,
-                format!("must be FROM:TO:STEP, e.g. {example}"),
-            )),
+        let nums: Vec<f64> = parts
+            .iter()
+            .filter_map(|p| p.trim().parse::<f64>().ok())
+            .filter(|v| v.is_finite())
+            .collect();
+        if parts.len() == n && nums.len() == n {
+            return Ok(nums);
         }
-    }
-
-    /// The sweep request of `--crest`, checked (errors name the option).
-    fn crest_request(text: &str, full: bool) -> Result<api::SweepRequest> {
-        let example = crest_text(&api::SweepRequest::default());
-        let (from, to, step) = range_of("--crest", text, &example)?;
-        let r = api::SweepRequest {
-            from,
-            to,
-            step,
-            full,
+        let form: Vec<String> = ["FROM", "TO", "STEP"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let form = if n == 3 {
+            form.join(":")
+        } else {
+            format!("{n} numbers joined by `:`")
         };
-        r.positions().map_err(|e| e.for_option("--crest"))?;
-        Ok(r)
-    }
-
-    /// The frequency range of `--omega`, checked (errors name the option).
-    fn omega_request(text: &str) -> Result<api::OmegaRange> {
-        let example = omega_text(&api::OmegaRange::default());
-        let (from, to, step) = range_of("--omega", text, &example)?;
-        let r = api::OmegaRange { from, to, step };
-        r.values().map_err(|e| e.for_option("--omega"))?;
-        Ok(r)
-    }
-
-    /// The heel range of `--heel-max` and `--heel-step`, checked against `limits` (errors
-    /// name the option).
-    fn heel_request(max: f64, step: f64, limits: api::HeelLimits) -> Result<api::GzRequest> {
-        let r = api::GzRequest {
-            heel_max_deg: max,
-            heel_step_deg: step,
-        };
-        r.check(limits).map_err(|e| match &e {
-            Error::InvalidField { field, .. } if field == "heel_step_deg" => {
-                e.for_option("--heel-step")
-            }
-            _ => e.for_option("--heel-max"),
-        })?;
-        Ok(r)
-    }
-
-    /// `--csv` of a command whose output has no columns: refused.
-    fn json_only(command: &str, csv: bool) -> Result<bool> {
-        if csv {
-            return Err(Error::option(
-                "--csv",
-                command,
-                format!("{command} writes JSON only (its result is a grid, not columns)"),
-            ));
-        }
-        Ok(false)
+        Err(Error::option(
+            option,
+            text,
+            format!("must be {form}, e.g. {example}"),
+        ))
     }
 
     /// Run a command: status 0, or 3 for `criteria --strict` when a verdict fails.
-    fn run(cli: Cli) -> Result<ExitCode> {
+    fn run(cli: Cli, m: &ArgMatches) -> Result<ExitCode> {
         heelwave::budget::set_limit_s(cli.work_limit)?;
-        let reader: &dyn Fn(&str) -> Result<Vec<u8>> = &heelwave::hull::read_hull_file;
-        let read = Some(reader);
-        // The scenario (stdin with `-`) is read before the options are checked, so a reader
-        // that writes it is never cut off by an early exit.
-        let scenario = |c: &Common| read_scenario(&c.scenario);
+        if let Some((name, sub)) = m.subcommand() {
+            if let Some(entry) = commands::find(name) {
+                return run_scenario_command(entry, sub);
+            }
+        }
         let done = match cli.command {
-            Command::Hydrostatics(c) => print(&api::hydrostatics(&scenario(&c)?, read)?, c.csv),
-            Command::Gz {
-                common: c,
-                heel_max,
-                heel_step,
-            } => {
-                let sc = scenario(&c)?;
-                let req = heel_request(heel_max, heel_step, api::GZ_LIMITS)?;
-                print(&api::gz(&sc, &req, read)?, c.csv)
-            }
-            Command::Heeling(c) => print(&api::heeling(&scenario(&c)?, read)?, c.csv),
-            Command::Simulate { common: c, loads } => {
-                let o = api::SimulateOptions { loads };
-                print(&api::simulate_with(&scenario(&c)?, read, o)?, c.csv)
-            }
-            Command::Sweep {
-                common: c,
-                crest,
-                first_swing,
-            } => {
-                let sc = scenario(&c)?;
-                let req = crest_request(&crest, !first_swing)?;
-                print(&api::sweep(&sc, &req, read, &mut |_, _| {})?, c.csv)
-            }
-            Command::Probability {
-                common: c,
-                onsets,
-                seeds,
-                record,
-                threshold,
-                downflooding,
-                confidence,
-            } => {
-                let sc = scenario(&c)?;
-                let req = api::ProbabilityRequest {
-                    onsets,
-                    seeds,
-                    record_s: record,
-                    thresholds_deg: threshold,
-                    downflooding_deg: downflooding,
-                    confidence,
-                    part: None,
-                };
-                let out = api::probability(&sc, &req, read, &mut |_, _| {})
-                    .map_err(|e| option_names(e, PROBABILITY_OPTIONS))?;
-                print(&out, c.csv)
-            }
-            Command::RollStats {
-                common: c,
-                seeds,
-                record,
-            } => {
-                let sc = scenario(&c)?;
-                let req = api::RollStatsRequest {
-                    seeds,
-                    record_s: record,
-                };
-                let out = api::roll_stats(&sc, &req, read, &mut |_, _| {})
-                    .map_err(|e| option_names(e, PROBABILITY_OPTIONS))?;
-                print(&out, c.csv)
-            }
-            Command::GmWave {
-                common: c,
-                crest,
-                pressure,
-            } => {
-                let sc = scenario(&c)?;
-                let req = crest_request(&crest, true)?;
-                let p = WavePressure::parse(&pressure, "--pressure")?;
-                print(&api::gm_wave_with(&sc, &req, p, read)?, c.csv)
-            }
-            Command::Coefficients { common: c, omega } => {
-                let sc = scenario(&c)?;
-                let range = omega_request(&omega)?;
-                print(&api::coefficients(&sc, &range, read)?, c.csv)
-            }
-            Command::Rao {
-                common: c,
-                omega,
-                time_domain,
-            } => {
-                let sc = scenario(&c)?;
-                let range = omega_request(&omega)?;
-                print(&api::rao(&sc, &range, time_domain, read)?, c.csv)
-            }
-            Command::Spectrum(c) => print(&api::spectrum(&scenario(&c)?, read)?, c.csv),
-            Command::Mathieu {
-                common: c,
-                pressure,
-            } => {
-                let sc = scenario(&c)?;
-                let csv = json_only("mathieu", c.csv)?;
-                let p = WavePressure::parse(&pressure, "--pressure")?;
-                print(&api::mathieu_with(&sc, p, read)?, csv)
-            }
-            Command::DecayFit { record } => {
+            Some(Other::DecayFit { record }) => {
                 let text =
                     read_scenario_text(&Some(record), &heelwave::analysis::roll_decay::CSV_CAP)?;
                 print(&api::decay_fit(&text)?, false)
             }
-            Command::GzWave {
-                common: c,
-                heel_max,
-                heel_step,
-                pressure,
-            } => {
-                let sc = scenario(&c)?;
-                let req = heel_request(heel_max, heel_step, api::GZ_WAVE_LIMITS)?;
-                let p = WavePressure::parse(&pressure, "--pressure")?;
-                print(&api::gz_wave_with(&sc, &req, p, read)?, c.csv)
-            }
-            Command::Criteria {
-                common: c,
-                strict,
-                time_domain,
-            } => {
-                let sc = scenario(&c)?;
-                let csv = json_only("criteria", c.csv)?;
-                let out = api::criteria(&sc, time_domain, read)?;
-                print(&out, csv)?;
-                if strict && !out.report.all_pass {
-                    let failed: Vec<String> = out
-                        .report
-                        .rows
-                        .iter()
-                        .filter(|r| !r.pass)
-                        .map(|r| format!("{} {}", r.clause, r.quantity))
-                        .collect();
-                    eprintln!("heelwave: criteria --strict: failed: {}", failed.join("; "));
-                    return Ok(ExitCode::from(3));
-                }
-                Ok(())
-            }
-            Command::Batch {
+            Some(Other::Batch {
                 input,
                 threads,
                 no_shared_setup,
-            } => batch(input.as_deref(), threads, !no_shared_setup),
-            Command::MakeHulls { data, out } => make_hulls(&data, &out),
-            Command::Reproduce { out, check } => reproduce(&out, check),
+            }) => batch(input.as_deref(), threads, !no_shared_setup),
+            Some(Other::MakeHulls { data, out }) => make_hulls(&data, &out),
+            Some(Other::Reproduce { out, check }) => reproduce(&out, check),
+            // clap requires a subcommand, and every one is the table's or `Other`'s.
+            None => Err(Error::Io("no command given: see heelwave --help".into())),
         };
         done.map(|()| ExitCode::SUCCESS)
     }
@@ -695,9 +625,27 @@ mod cli {
         }
     }
 
+    /// The command line: the scenario commands of the table, then the others.
+    fn command_line() -> clap::Command {
+        let mut cmd = Cli::command();
+        let others: Vec<String> = cmd
+            .get_subcommands()
+            .map(|c| c.get_name().to_string())
+            .collect();
+        for (i, name) in others.iter().enumerate() {
+            let order = commands::COUNT + i;
+            cmd = cmd.mut_subcommand(name, |c| c.display_order(order));
+        }
+        for (i, entry) in commands::TABLE.iter().enumerate() {
+            cmd = cmd.subcommand(scenario_subcommand(entry).display_order(i));
+        }
+        cmd
+    }
+
     pub fn main() -> ExitCode {
-        let cli = Cli::parse();
-        match run(cli) {
+        let m = command_line().get_matches();
+        let cli = Cli::from_arg_matches(&m).unwrap_or_else(|e| e.exit());
+        match run(cli, &m) {
             Ok(code) => code,
             Err(e) => {
                 eprintln!("heelwave: error: {e}");

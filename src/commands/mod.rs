@@ -5,9 +5,12 @@
 //! (`batch::run_command`, and through it the Python package's `run` and `commands()`), the
 //! WebAssembly door's generic `run(command, scenario, options)` and its `commands()` list are
 //! made from it, so a command added here runs through each of them.
-//! Depends on: `api` (the commands), `requests` (their options), `command_seas`, `scenario`,
-//! `setup`, `error`, serde_json.
+//! The command line's scenario subcommands (`src/bin/heelwave.rs`) are made from it too: an
+//! option's flag, its kind, unit, description and default give the subcommand's argument.
+//! Depends on: `api` (the commands), `requests` (their options), `analysis::gm_wave` (the
+//! pressure's names), `command_seas`, `scenario`, `setup`, `error`, serde_json.
 
+use crate::analysis::gm_wave::WavePressure;
 use crate::api::{self, HullReader};
 use crate::command_seas::{self, CommandSeas};
 use crate::requests::{
@@ -57,6 +60,13 @@ pub struct OptionSpec {
     pub unit: &'static str,
     /// One line for the user, with the allowed range where it has one.
     pub description: &'static str,
+    /// The flag sets a boolean option to `false` (`--first-swing` is `full: false`).
+    #[serde(skip_serializing_if = "is_false")]
+    pub negated: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// One scenario command.
@@ -79,7 +89,17 @@ impl Command {
     pub fn seas(&self) -> Option<&'static CommandSeas> {
         command_seas::of(self.name)
     }
+
+    /// Whether its result has columns the command line's `--csv` writes (`false`: JSON
+    /// only, [`JSON_ONLY`]).
+    pub fn csv(&self) -> bool {
+        !JSON_ONLY.contains(&self.name)
+    }
 }
+
+/// The commands whose result is not columns (a grid, rows of verdicts): the command line
+/// refuses their `--csv`.
+pub const JSON_ONLY: &[&str] = &["mathieu", "criteria"];
 
 /// The options object of a command merged over its defaults, read into its request type
 /// (unknown option names are refused; errors name `options`).
@@ -166,6 +186,73 @@ impl Default for RaoOptions {
     }
 }
 
+/// The pressure on the hull in a wave of `gm-wave`, `gz-wave` and `mathieu`, by name
+/// (`hydrostatic` or `stretched`).
+fn pressure_of(name: &str) -> Result<WavePressure> {
+    WavePressure::parse(name, "options (pressure)")
+}
+
+/// The `pressure` option's default.
+const HYDROSTATIC: &str = "hydrostatic";
+
+/// Options of `gm-wave`: the crest positions and the pressure.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct GmWaveOptions {
+    from: f64,
+    to: f64,
+    step: f64,
+    full: bool,
+    pressure: String,
+}
+
+impl Default for GmWaveOptions {
+    fn default() -> Self {
+        let d = api::GmWaveRequest::default();
+        GmWaveOptions {
+            from: d.from,
+            to: d.to,
+            step: d.step,
+            full: d.full,
+            pressure: HYDROSTATIC.into(),
+        }
+    }
+}
+
+/// Options of `gz-wave`: the heel range and the pressure.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct GzWaveOptions {
+    heel_max_deg: f64,
+    heel_step_deg: f64,
+    pressure: String,
+}
+
+impl Default for GzWaveOptions {
+    fn default() -> Self {
+        GzWaveOptions {
+            heel_max_deg: GzRequest::IN_WAVE.heel_max_deg,
+            heel_step_deg: GzRequest::IN_WAVE.heel_step_deg,
+            pressure: HYDROSTATIC.into(),
+        }
+    }
+}
+
+/// Options of `mathieu`: the pressure of its GM in the wave.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct MathieuOptions {
+    pressure: String,
+}
+
+impl Default for MathieuOptions {
+    fn default() -> Self {
+        MathieuOptions {
+            pressure: HYDROSTATIC.into(),
+        }
+    }
+}
+
 fn hydrostatics(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
     no_options("hydrostatics", o)?;
     value(api::hydrostatics(s, c.read)?)
@@ -178,9 +265,14 @@ fn gz(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
 }
 
 fn gz_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
-    let r: GzRequest = options_of(GzRequest::IN_WAVE, o)?;
+    let o: GzWaveOptions = options_of(GzWaveOptions::default(), o)?;
+    let r = GzRequest {
+        heel_max_deg: o.heel_max_deg,
+        heel_step_deg: o.heel_step_deg,
+    };
     r.check(api::GZ_WAVE_LIMITS).map_err(opt)?;
-    value(api::gz_wave(s, &r, c.read)?)
+    let p = pressure_of(&o.pressure)?;
+    value(api::gz_wave_with(s, &r, p, c.read)?)
 }
 
 fn heeling(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
@@ -205,9 +297,16 @@ fn sweep(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
 }
 
 fn gm_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
-    let r: SweepRequest = options_of(api::GmWaveRequest::default(), o)?;
+    let o: GmWaveOptions = options_of(GmWaveOptions::default(), o)?;
+    let r = SweepRequest {
+        from: o.from,
+        to: o.to,
+        step: o.step,
+        full: o.full,
+    };
     r.positions().map_err(opt)?;
-    value(api::gm_wave(s, &r, c.read)?)
+    let p = pressure_of(&o.pressure)?;
+    value(api::gm_wave_with(s, &r, p, c.read)?)
 }
 
 fn coefficients(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
@@ -233,8 +332,8 @@ fn spectrum(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
 }
 
 fn mathieu(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
-    no_options("mathieu", o)?;
-    value(api::mathieu(s, c.read)?)
+    let o: MathieuOptions = options_of(MathieuOptions::default(), o)?;
+    value(api::mathieu_with(s, pressure_of(&o.pressure)?, c.read)?)
 }
 
 // The statistics' options under the WebAssembly functions' names (`onsets`, `seeds`,
@@ -265,10 +364,19 @@ const fn option(
         kind,
         unit,
         description,
+        negated: false,
     }
 }
 
 use OptionKind::{Boolean, Integer, Number, Numbers, Text};
+
+const PRESSURE: OptionSpec = option(
+    "pressure",
+    "--pressure",
+    Text,
+    "",
+    "pressure on the hull: `hydrostatic` below the local surface, or `stretched` (the time domain's, with the Smith effect)",
+);
 
 const HEEL_OPTIONS: &[OptionSpec] = &[
     option("heel_max_deg", "--heel-max", Number, "deg", "largest heel"),
@@ -276,33 +384,21 @@ const HEEL_OPTIONS: &[OptionSpec] = &[
 ];
 
 const CREST_OPTIONS: &[OptionSpec] = &[
-    option(
-        "from",
-        "--crest",
-        Number,
-        "x/Lpp",
-        "first crest position (FROM of --crest FROM:TO:STEP)",
-    ),
-    option("to", "--crest", Number, "x/Lpp", "last crest position (TO)"),
+    option("from", "--crest", Number, "x/Lpp", "first crest position"),
+    option("to", "--crest", Number, "x/Lpp", "last crest position"),
     option(
         "step",
         "--crest",
         Number,
         "x/Lpp",
-        "step between positions (STEP)",
+        "step between crest positions",
     ),
 ];
 
 const OMEGA_OPTIONS: &[OptionSpec] = &[
-    option(
-        "from",
-        "--omega",
-        Number,
-        "rad/s",
-        "first wave frequency (FROM of --omega FROM:TO:STEP)",
-    ),
-    option("to", "--omega", Number, "rad/s", "last wave frequency (TO)"),
-    option("step", "--omega", Number, "rad/s", "frequency step (STEP)"),
+    option("from", "--omega", Number, "rad/s", "first wave frequency"),
+    option("to", "--omega", Number, "rad/s", "last wave frequency"),
+    option("step", "--omega", Number, "rad/s", "frequency step"),
 ];
 
 /// Every scenario command, in the order the batch's error message and Python's `commands()`
@@ -350,13 +446,16 @@ pub const TABLE: &[Command] = &[
             CREST_OPTIONS[0],
             CREST_OPTIONS[1],
             CREST_OPTIONS[2],
-            option(
-                "full",
-                "--first-swing",
-                Boolean,
-                "",
-                "run each case to the end (false: stop after the first swing, as --first-swing)",
-            ),
+            OptionSpec {
+                negated: true,
+                ..option(
+                    "full",
+                    "--first-swing",
+                    Boolean,
+                    "",
+                    "run each case for the whole duration, max roll over the run (false: stop each run after its first swing, the dynamic angle, max roll then over the first swing)",
+                )
+            },
         ],
         defaults: || json_of(SweepRequest::default()),
         run: sweep,
@@ -369,15 +468,16 @@ pub const TABLE: &[Command] = &[
             CREST_OPTIONS[1],
             CREST_OPTIONS[2],
             option("full", "", Boolean, "", "accepted and not used (the sweep's option)"),
+            PRESSURE,
         ],
-        defaults: || json_of(api::GmWaveRequest::default()),
+        defaults: || json_of(GmWaveOptions::default()),
         run: gm_wave,
     },
     Command {
         name: "gz-wave",
         summary: "GZ curve on the scenario's wave with its crest at heeling.crest_position",
-        options: HEEL_OPTIONS,
-        defaults: || json_of(GzRequest::IN_WAVE),
+        options: &[HEEL_OPTIONS[0], HEEL_OPTIONS[1], PRESSURE],
+        defaults: || json_of(GzWaveOptions::default()),
         run: gz_wave,
     },
     Command {
@@ -415,19 +515,25 @@ pub const TABLE: &[Command] = &[
     Command {
         name: "mathieu",
         summary: "Ince–Strutt chart with the ship's operating point in the scenario's wave",
-        options: &[],
-        defaults: none,
+        options: &[option(
+            "pressure",
+            "--pressure",
+            Text,
+            "",
+            "pressure on the hull of the GM in the wave: `hydrostatic` below the local surface, or `stretched` (the time domain's, with the Smith effect)",
+        )],
+        defaults: || json_of(MathieuOptions::default()),
         run: mathieu,
     },
     Command {
         name: "probability",
-        summary: "In an irregular sea: the probability that the moment, switched on at a random instant, rolls the ship past each threshold",
+        summary: "In an irregular sea (`sea_state`): the probability that the moment, switched on at a random instant, rolls the ship past 30°, 40°, the deck edge, downflooding, the vanishing angle or a further threshold, with Clopper–Pearson intervals",
         options: &[
             option("onsets", "--onsets", Integer, "", "onsets on each realisation"),
             option("seeds", "--seeds", Integer, "", "realisations: the scenario's sea_state.seed and the next ones"),
             option("record_s", "--record", Number, "s", "length of each realisation after the start-up"),
             option("thresholds_deg", "--threshold", Numbers, "deg", "further thresholds"),
-            option("downflooding_deg", "--downflooding", Number, "deg", "downflooding angle, a threshold"),
+            option("downflooding_deg", "--downflooding", Number, "deg", "downflooding angle, a threshold (not given: the scenario's criteria.downflooding_angle_deg, if it has one)"),
             option("confidence", "--confidence", Number, "", "confidence level of the intervals"),
             option("part", "", Text, "", "one part of a split run (the page's workers)"),
         ],
@@ -436,7 +542,7 @@ pub const TABLE: &[Command] = &[
     },
     Command {
         name: "roll-stats",
-        summary: "In an irregular sea without the moment: roll maxima, their fits and the most probable largest roll in an hour",
+        summary: "In an irregular sea without the moment: roll maxima, their Rayleigh and Weibull fits and the most probable largest roll in an hour",
         options: &[
             option("seeds", "--seeds", Integer, "", "realisations: the scenario's sea_state.seed and the next ones"),
             option("record_s", "--record", Number, "s", "length of each realisation after the start-up"),
