@@ -213,14 +213,9 @@ fn weather_in_time_domain(
         let sea = match (out.wave_length_m, out.wave_height_m) {
             (Some(l), Some(h)) => format!(
                 "regular wave λ {l:.1} m, H {h:.2} m, {}",
-                if s.wave
-                    .as_ref()
-                    .is_some_and(|w| w.heading_deg.to_radians().cos() < 0.0)
-                {
-                    "head sea"
-                } else {
-                    "following sea"
-                }
+                crate::waves::heading_words(
+                    s.wave.as_ref().map_or(0.0, |w| w.heading_deg.to_radians())
+                )
             ),
             _ => "still water".into(),
         };

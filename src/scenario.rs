@@ -257,7 +257,8 @@ pub struct Wave {
     pub height_m: Option<f64>,
     /// Steepness H/λ.
     pub steepness: Option<f64>,
-    /// Heading (deg): 180 head sea, 0 following sea.
+    /// Heading (deg): 180 head sea, 0 following sea, 90 beam sea from starboard, any angle
+    /// from −360 to 360 (`docs/conventions.md`).
     pub heading_deg: f64,
 }
 
@@ -278,8 +279,8 @@ impl Wave {
         crate::waves::wavelength(self.omega_rad_s, g)
     }
 
-    /// Check the wave's fields (their `schema` ranges), its steepness against the breaking
-    /// limit under gravity `g` (m/s²), and its heading (head or following sea only).
+    /// Check the wave's fields (their `schema` ranges, the heading's included), and its
+    /// steepness against the breaking limit under gravity `g` (m/s²).
     pub fn validate(&self, g: f64) -> Result<()> {
         schema::OMEGA.check(self.omega_rad_s)?;
         if let Some(h) = self.height_m {
@@ -317,15 +318,9 @@ impl Wave {
                 format!("gives steepness H/λ = {steep:.3}, above the breaking limit 1/7 ≈ 0.143"),
             ));
         }
+        // Any heading in the schema's range: 180 head sea, 0 following, 90 beam sea from
+        // starboard (`docs/conventions.md`); the oblique model is stated in the run's notes.
         schema::HEADING.check(self.heading_deg)?;
-        let c = self.heading_deg.to_radians().cos();
-        if (c.abs() - 1.0).abs() > 1e-9 {
-            return Err(Error::field(
-                "wave.heading_deg",
-                self.heading_deg,
-                "must be 180 (head sea) or 0 (following sea): the model restrains sway and yaw",
-            ));
-        }
         Ok(())
     }
 

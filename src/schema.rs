@@ -317,7 +317,7 @@ pub const HEADING: FieldSpec = number(
     Bound::at(-360.0),
     Bound::at(360.0),
     false,
-    "180 head sea or 0 following sea (the model restrains sway and yaw: no other heading)",
+    "direction the waves travel towards, from the ship's course: 180 head sea, 0 following sea, 90 beam sea from starboard, −90 (or 270) from port; sway and yaw are restrained",
 );
 /// `sea_state`.
 pub const SEA_STATE: FieldSpec = other(

@@ -266,6 +266,9 @@ impl Case {
                 Some(std::sync::Arc::new(m))
             }
         };
+        if let Some(w) = coefficient_wave.filter(|w| crate::waves::is_oblique(w.heading)) {
+            notes.push(oblique_note(&w, speed, omega_e, &inputs.hydrodynamics));
+        }
         if inputs.hydrodynamics == Hydrodynamics::None && omega_e > 0.0 {
             notes.push("hydrodynamics none: no radiation damping or added mass, no diffraction; heave and pitch start-up transients are kept small by the ramp but do not decay".into());
         }
@@ -535,6 +538,23 @@ impl Case {
         let x_earth = y[X] + (x_hull - self.ship.lcg) * y[THETA].cos();
         wave.phase(x_earth, 0.0, t) + self.phase_wave().map_or(0.0, |p| p.1)
     }
+}
+
+/// What the 4-DoF model does in the oblique wave `wave` at speed `speed` (m/s), encounter
+/// frequency `omega_e` (rad/s), with the radiation and diffraction of `hydro`: the note every
+/// output of a run at an oblique heading carries (`docs/model.md`, "Oblique seas").
+fn oblique_note(wave: &RegularWave, speed: f64, omega_e: f64, hydro: &Hydrodynamics) -> String {
+    let diffraction = match hydro {
+        Hydrodynamics::Strip => "heave and pitch diffraction by strip theory (Salvesen–Tuck–Faltinsen, each section's diffraction with the transverse phase of the oblique wave), surge diffraction the long-wave estimate",
+        Hydrodynamics::None => "no radiation and no diffraction (hydrodynamics none)",
+        Hydrodynamics::PanelCode(_) => "surge, heave and pitch diffraction from the panel-code files at this heading",
+    };
+    format!(
+        "{}: 4 degrees of freedom with sway and yaw restrained (their wave forces are not applied; the course is held at {} m/s); the roll excitation is the Froude–Krylov and hydrostatic moment of the pressure integral on the wetted surface, with no roll diffraction, no roll radiation and no sway–roll coupling (roll damping only from α and β); heave and pitch radiation at the encounter frequency ω_e = |ω − kV cos μ| = {:.4} rad/s; {diffraction}",
+        crate::waves::heading_words(wave.heading),
+        crate::error::shown_number(speed),
+        omega_e,
+    )
 }
 
 /// The heeling moment of a case: its `Heeling` (lever at upright, still-water angles), the

@@ -2,13 +2,15 @@
 //! instantaneous surface, and the stretched pressure of `docs/model.md`. Earth frame: X along
 //! the ship's course, Y to starboard, Z down from the still water level; the elevation ζ is
 //! positive up. Also the conversions between frequency, period, wave length and encounter
-//! frequency that the page shows. Depends on: nothing but std.
+//! frequency that the page shows, and the heading in words. Depends on: `error` (a number's
+//! shown form).
 
 use std::f64::consts::PI;
 
 /// A regular wave ζ(X, Y, t) = a·r(t)·cos(k (X cos μ − Y sin μ) − ω t), deep water
 /// (k = ω²/g), travelling towards heading μ (0 = along the ship's course: following sea;
-/// π = against it: head sea). r(t) is the start-up ramp.
+/// π = against it: head sea; π/2: towards port, a beam sea from starboard, with Y to
+/// starboard). r(t) is the start-up ramp.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RegularWave {
     /// Amplitude a (m), half the crest-to-trough height.
@@ -103,6 +105,65 @@ pub fn period(omega: f64) -> f64 {
 /// `speed` (m/s) under gravity `g` (m/s²); as [`RegularWave::encounter_frequency`].
 pub fn encounter_frequency(omega: f64, speed: f64, heading: f64, g: f64) -> f64 {
     RegularWave::new(0.0, omega, heading, g).encounter_frequency(speed)
+}
+
+/// Whether the heading `heading` (rad) is oblique: neither a head nor a following sea, i.e.
+/// cos μ is not exactly ±1. At 0 and π (and their multiples) the model is the 2-heading one of
+/// every earlier result, bit for bit.
+#[inline]
+pub fn is_oblique(heading: f64) -> bool {
+    heading.cos().abs() != 1.0
+}
+
+/// sin μ of the heading `heading` (rad) for the transverse phase −k Y sin μ of the strip and
+/// frequency-domain terms: exactly 0 in a head or following sea ([`is_oblique`] false; sin π
+/// is 1.2e-16, not 0), sin μ otherwise.
+#[inline]
+pub fn transverse_sin(heading: f64) -> f64 {
+    if is_oblique(heading) {
+        heading.sin()
+    } else {
+        0.0
+    }
+}
+
+/// The heading `heading` (rad) in words: "head sea", "following sea", or for an oblique
+/// heading "beam sea from starboard", "bow quartering sea from port", … with the angle in
+/// degrees folded to (−180°, 180°].
+pub fn heading_words(heading: f64) -> String {
+    if !is_oblique(heading) {
+        return if heading.cos() < 0.0 {
+            "head sea"
+        } else {
+            "following sea"
+        }
+        .into();
+    }
+    let deg = heading_deg_folded(heading);
+    // μ > 0: the waves travel towards port, so they come from starboard.
+    let side = if deg > 0.0 { "starboard" } else { "port" };
+    let a = deg.abs();
+    let kind = if (a - 90.0).abs() < 1e-9 {
+        "beam sea"
+    } else if a > 90.0 {
+        "bow quartering sea"
+    } else {
+        "stern quartering sea"
+    };
+    format!(
+        "{kind} from {side} (heading {}°)",
+        crate::error::shown_number(deg)
+    )
+}
+
+/// The heading `heading` (rad) in degrees folded to (−180°, 180°].
+pub fn heading_deg_folded(heading: f64) -> f64 {
+    let d = heading.to_degrees().rem_euclid(360.0);
+    if d > 180.0 {
+        d - 360.0
+    } else {
+        d
+    }
 }
 
 /// The stretched pressure head p/(ρg) (m) at depth `z` (m, positive down from the still water

@@ -463,9 +463,9 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             "breaking limit",
         ),
         (
-            "beam-sea heading",
+            "heading out of range",
             vec!["simulate", "-"],
-            r#"{"wave":{"omega_rad_s":0.6283,"heading_deg":90}}"#.into(),
+            r#"{"wave":{"omega_rad_s":0.6283,"heading_deg":400}}"#.into(),
             "wave.heading_deg",
         ),
         (

@@ -198,7 +198,7 @@ fn bad_scenarios_are_refused_before_running() {
         ),
         (r#"{"speed_m_s":null}"#, "scenario"),
         (
-            r#"{"wave":{"omega_rad_s":0.6283,"heading_deg":90}}"#,
+            r#"{"wave":{"omega_rad_s":0.6283,"heading_deg":400}}"#,
             "wave.heading_deg",
         ),
         (r#"{"solver":{"rtol":0}}"#, "solver.rtol"),

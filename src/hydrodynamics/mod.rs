@@ -44,7 +44,7 @@ pub mod special;
 pub mod strip;
 pub mod wamit;
 
-pub use rao::{rao, stiffness, Rao, Stiffness};
+pub use rao::{rao, roll_rao, stiffness, Rao, RollRao, Stiffness};
 pub use strip::{StripCost, StripModel, StripOptions};
 
 use crate::fast_math::sin_cos_reduced;
@@ -224,6 +224,106 @@ fn fk_triangle(
     out[0] -= acc * s.x;
     out[1] -= acc * s.z;
     out[2] -= acc_r[2] * s.x - acc_r[0] * s.z;
+    FK_POINTS_PER_PIECE
+}
+
+/// [`froude_krylov`] at any heading, with the roll moment: the incident-wave pressure
+/// ρ g e^{−kZ} e^{ik((X − X_G) cos μ − Y sin μ)} (Z depth, Y to starboard from G) integrated
+/// over the wetted mesh at `pose`: [surge (N/m), heave down (N/m), roll about the body x axis
+/// through G (N·m/m, positive starboard down), pitch bow up about G (N·m/m)], per metre of
+/// wave amplitude and referred to the wave phase at G. The same quadrature as
+/// [`froude_krylov`] (a 7-point rule, pieces split until k·size ≤ 0.5) with the phase by std's
+/// `sin_cos`: for oblique headings only (head and following seas keep [`froude_krylov`]).
+pub fn froude_krylov_oblique(
+    body: &BodyMesh,
+    pose: &Pose,
+    rho: f64,
+    g: f64,
+    k: f64,
+    heading: f64,
+) -> [Complex<f64>; 4] {
+    let mut ws = Workspace::default();
+    let gp = pose.g_earth();
+    let (kx, ky) = (k * heading.cos(), -k * heading.sin());
+    let mut f = [Complex::new(0.0, 0.0); 6];
+    let mut points = 0u64;
+    for_each_wetted(body, pose, &StillWater, &mut ws, |t| {
+        points += fk_triangle_oblique(
+            &[t[0] - gp, t[1] - gp, t[2] - gp],
+            gp.z,
+            k,
+            kx,
+            ky,
+            0,
+            &mut f,
+        );
+    });
+    crate::work_count::add_fk_points(points);
+    let s = rho * g;
+    // Roll about the body x axis: the Earth moment's x and z parts at the pose's trim.
+    let (st, ct) = pose.trim.sin_cos();
+    [f[0] * s, f[2] * s, (f[3] * ct - f[5] * st) * s, f[4] * s]
+}
+
+/// One piece of [`froude_krylov_oblique`]: accumulates −∫ p n dS (x, y, z) and −∫ p (r × n) dS
+/// (x, y, z) into `out` (per unit ρ g), r from G.
+fn fk_triangle_oblique(
+    r: &[Vector3<f64>; 3],
+    zg: f64,
+    k: f64,
+    kx: f64,
+    ky: f64,
+    depth: u32,
+    out: &mut [Complex<f64>; 6],
+) -> u64 {
+    let size = fk_piece_size(r);
+    if k * size > 0.5 && depth < FK_MAX_DEPTH {
+        let m = [
+            (r[0] + r[1]) * 0.5,
+            (r[1] + r[2]) * 0.5,
+            (r[2] + r[0]) * 0.5,
+        ];
+        let mut points = 0;
+        for t in [
+            [r[0], m[0], m[2]],
+            [m[0], r[1], m[1]],
+            [m[2], m[1], r[2]],
+            [m[0], m[1], m[2]],
+        ] {
+            points += fk_triangle_oblique(&t, zg, k, kx, ky, depth + 1, out);
+        }
+        return points;
+    }
+    let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
+    let mut acc = Complex::new(0.0, 0.0);
+    let mut acc_r = [Complex::new(0.0, 0.0); 3];
+    let mut point = |l: [f64; 3], w: f64| {
+        let p = r[0] * l[0] + r[1] * l[1] + r[2] * l[2];
+        let (sin, cos) = (kx * p.x + ky * p.y).sin_cos();
+        let mag = w * (-k * (p.z + zg)).exp();
+        let v = Complex::new(mag * cos, mag * sin);
+        acc += v;
+        acc_r[0] += v * p.x;
+        acc_r[1] += v * p.y;
+        acc_r[2] += v * p.z;
+    };
+    for (q, &(a, b, w)) in DUNAVANT7.iter().enumerate() {
+        if q == 0 {
+            point([a, a, a], w);
+        } else {
+            point([a, b, b], w);
+            point([b, a, b], w);
+            point([b, b, a], w);
+        }
+    }
+    // F = −∫ p n dS ; M = −∫ p (r × n) dS with r × n = (y n_z − z n_y, z n_x − x n_z,
+    // x n_y − y n_x).
+    out[0] -= acc * s.x;
+    out[1] -= acc * s.y;
+    out[2] -= acc * s.z;
+    out[3] -= acc_r[1] * s.z - acc_r[2] * s.y;
+    out[4] -= acc_r[2] * s.x - acc_r[0] * s.z;
+    out[5] -= acc_r[0] * s.y - acc_r[1] * s.x;
     FK_POINTS_PER_PIECE
 }
 

@@ -303,6 +303,24 @@ impl Section2d {
             .map(|(s, psi)| psi * (2.0 * s.normal()[1] * s.length() * (kappa * s.mid()[1]).exp()))
             .sum()
     }
+
+    /// [`Self::diffraction_integral`] in an oblique sea, the section's incident wave carrying
+    /// the transverse phase e^{−iκ y sin μ} (Salvesen–Tuck–Faltinsen's sectional diffraction
+    /// for heave): the normal velocity of the incident wave over κ, (n_z − i sin μ n_y)
+    /// e^{κz} e^{−iκ y sin μ}, summed over both halves of the symmetric section, is
+    /// 2 e^{κz} (n_z cos(κ y s) − s n_y sin(κ y s)) with s = `sin_mu`; at s = 0 it is the
+    /// head-sea integrand (the head-sea path keeps [`Self::diffraction_integral`]).
+    pub fn diffraction_integral_oblique(&self, sol: &HeaveSolution, kappa: f64, sin_mu: f64) -> C {
+        self.hull
+            .iter()
+            .zip(&sol.potential)
+            .map(|(s, psi)| {
+                let (n, m) = (s.normal(), s.mid());
+                let (sn, cs) = (kappa * m[0] * sin_mu).sin_cos();
+                psi * (2.0 * (n[1] * cs - sin_mu * n[0] * sn) * s.length() * (kappa * m[1]).exp())
+            })
+            .sum()
+    }
 }
 
 /// Split a polyline into about `segments` pieces by arc length, keeping every vertex.

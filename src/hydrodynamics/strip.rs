@@ -31,7 +31,7 @@
 
 use super::cut::{cut_section, CutSection};
 use super::section2d::{HeaveSolution, Section2d};
-use super::{froude_krylov, Coefficients};
+use super::{froude_krylov, froude_krylov_oblique, Coefficients};
 use crate::hydrostatics::hydrostatics;
 use crate::pressure::{BodyMesh, Pose};
 use crate::ship::Ship;
@@ -355,8 +355,10 @@ impl StripModel {
         // Spatial factor of the incident wave in the e^{−iσt} problem; conjugate at the end
         // when the waves overtake the ship faster than it meets them (ω_e < 0).
         let dir = if we >= 0.0 { cmu } else { -cmu };
+        // sin μ of the sections' transverse phase: exactly 0 in head and following seas.
+        let smu = crate::waves::transverse_sin(heading);
         let sols = self.sectional(sigma)?;
-        let m = self.strip_sums(&sols, k, dir);
+        let m = self.strip_sums(&sols, k, dir, smu);
         let uw2 = u / (sigma * sigma); // U/ω²
         let uu2 = (u / sigma).powi(2); // U²/ω²
         let mut r = HeavePitch {
@@ -379,8 +381,12 @@ impl StripModel {
                 let (aa, ba, xa) = (sol.added_mass(rho), sol.damping(rho, g), tr.x);
                 r.add_transom(aa, ba, xa, u, uw2, uu2);
                 if let Some(sec) = &tr.section {
-                    let ha =
-                        C::from_polar(rho * g * k, k * dir * xa) * sec.diffraction_integral(sol, k);
+                    let hs = if smu == 0.0 {
+                        sec.diffraction_integral(sol, k)
+                    } else {
+                        sec.diffraction_integral_oblique(sol, k, smu)
+                    };
+                    let ha = C::from_polar(rho * g * k, k * dir * xa) * hs;
                     // STF's transom term ρα (U/iω) h^A, written for e^{−iωt}.
                     f3_up += -speed_term * ha;
                     f5_down += speed_term * ha * xa;
@@ -393,7 +399,12 @@ impl StripModel {
             f3_diff = f3_diff.conj();
             f5_diff = f5_diff.conj();
         }
-        let fk = froude_krylov(&self.body, &self.pose, rho, g, k, cmu);
+        let fk = if smu == 0.0 {
+            froude_krylov(&self.body, &self.pose, rho, g, k, cmu)
+        } else {
+            let f = froude_krylov_oblique(&self.body, &self.pose, rho, g, k, heading);
+            [f[0], f[1], f[3]]
+        };
         Ok(ExcitationParts {
             sigma,
             sigma_true,
@@ -419,13 +430,13 @@ impl StripModel {
         }
         let sigma = omega.max(self.options.min_encounter_frequency);
         let sols = self.sectional(sigma)?;
-        let m = self.strip_sums(&sols, omega * omega / self.g, 1.0);
+        let m = self.strip_sums(&sols, omega * omega / self.g, 1.0, 0.0);
         Ok(([m.a0, -m.ax, -m.ax, m.axx], [m.b0, -m.bx, -m.bx, m.bxx]))
     }
 
     /// The strip integrals over the sections of the sectional solutions `sols` at wave
     /// number `k` (rad/m) and direction factor `dir` (cos μ, or −cos μ for overtaking waves).
-    fn strip_sums(&self, sols: &[Option<HeaveSolution>], k: f64, dir: f64) -> StripSums {
+    fn strip_sums(&self, sols: &[Option<HeaveSolution>], k: f64, dir: f64, smu: f64) -> StripSums {
         let (rho, g) = (self.rho, self.g);
         let mut m = StripSums::default();
         for (st, sol) in self.stations.iter().zip(sols.iter()) {
@@ -441,7 +452,12 @@ impl StripModel {
             m.bx += st.x * b * w;
             m.axx += st.x * st.x * a * w;
             m.bxx += st.x * st.x * b * w;
-            let h = C::from_polar(rho * g * k, k * dir * st.x) * sec.diffraction_integral(sol, k);
+            let hs = if smu == 0.0 {
+                sec.diffraction_integral(sol, k)
+            } else {
+                sec.diffraction_integral_oblique(sol, k, smu)
+            };
+            let h = C::from_polar(rho * g * k, k * dir * st.x) * hs;
             m.d3 += h * w;
             m.d3x += h * (st.x * w);
         }
