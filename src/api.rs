@@ -574,16 +574,33 @@ pub fn rao(
         speed,
         heading,
     )?;
+    let steepness = scenario
+        .wave
+        .as_ref()
+        .and_then(|w| w.steepness)
+        .or(crate::scenario::Wave::default().steepness)
+        .unwrap_or_default();
     let time_domain = if time_domain {
-        let steepness = scenario
-            .wave
-            .as_ref()
-            .and_then(|w| w.steepness)
-            .or(crate::scenario::Wave::default().steepness)
-            .unwrap_or_default();
         Some(rao_time_domain::time_domain_raos(
             &inputs, &raos, heading, steepness,
         )?)
+    } else {
+        None
+    };
+    // Roll at an oblique heading: the linear roll equation of the time domain, its quadratic
+    // damping linearised at the response to waves of the same steepness.
+    let roll = if crate::waves::is_oblique(heading) {
+        let d = inputs.damping();
+        let g = inputs.ship.g;
+        let roll = crate::hydrodynamics::roll_rao(
+            &inputs.ship,
+            &omegas,
+            speed,
+            heading,
+            |w| 0.5 * steepness * crate::waves::wavelength(w, g),
+            (d.alpha_per_s, d.beta_per_rad),
+        )?;
+        Some(roll)
     } else {
         None
     };
@@ -595,6 +612,12 @@ pub fn rao(
         heave_phase_deg: raos.iter().map(|r| r.heave_phase_deg).collect(),
         pitch_phase_deg: raos.iter().map(|r| r.pitch_phase_deg).collect(),
         time_domain,
+        roll_per_ka: roll
+            .as_ref()
+            .map(|r| r.iter().map(|r| r.roll_per_ka).collect()),
+        roll_phase_deg: roll
+            .as_ref()
+            .map(|r| r.iter().map(|r| r.roll_phase_deg).collect()),
         method: model.coefficients(omegas[0], speed, heading)?.method,
     })
 }

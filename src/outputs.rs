@@ -617,6 +617,15 @@ pub struct RaoOut {
     /// over the last whole encounter periods), when asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_domain: Option<TimeDomainRao>,
+    /// Roll amplitude per wave slope k a from the linear roll equation of the time domain
+    /// (`hydrodynamics::roll_rao`), at an oblique heading only (none in head and following
+    /// seas, where a symmetric hull does not roll at first order).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_per_ka: Option<Vec<f64>>,
+    /// Roll phase (deg, starboard down positive) relative to the wave crest at G, with
+    /// `roll_per_ka`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_phase_deg: Option<Vec<f64>>,
     /// Source of the coefficients.
     pub method: String,
 }

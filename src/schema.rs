@@ -469,7 +469,7 @@ pub const SEA_HEADING: FieldSpec = number(
     Bound::at(-360.0),
     Bound::at(360.0),
     false,
-    "180 head sea or 0 following sea (long-crested; the model restrains sway and yaw)",
+    "180 head sea or 0 following sea (long-crested; irregular seas are not oblique yet, unlike wave.heading_deg)",
 );
 /// `speed_m_s`.
 pub const SPEED: FieldSpec = number(

@@ -166,7 +166,7 @@ impl SeaState {
             return Err(Error::field(
                 "sea_state.heading_deg",
                 self.heading_deg,
-                "must be 180 (head sea) or 0 (following sea): the model restrains sway and yaw",
+                "must be 180 (head sea) or 0 (following sea): irregular seas are not oblique yet (a regular wave, wave.heading_deg, may come from any heading)",
             ));
         }
         match self.spectrum {
