@@ -96,7 +96,8 @@ fn dtmb() -> Ship {
 ///   K_s + K_p = −2i L s sin(qb) J;
 /// - bottom Z = T, n = +z (down, outward): y n_z − z n_y = y, so
 ///   K_b = −L s e^{−kT} ∫_{−b}^{b} Y e^{−iqY} dY = −L s e^{−kT} (−2i) ∫₀^b Y sin(qY) dY
-///       = 2i L s e^{−kT} (sin(qb) − qb cos(qb))/q².
+///   = 2i L s e^{−kT} (sin(qb) − qb cos(qb))/q².
+///
 /// K = ρ g (K_s + K_p + K_b). Check: as k → 0 in a beam sea, K → 2i ρ g L k (b³/3 − b T²/2 +
 /// b T z_G) = i k C44 with C44 = ρ g (I_T + ∇ (KB − KG)) = 2 ρ g L (b³/3 + b T z_G − b T²/2):
 /// at ωt = −π/2 (elevation k Y, rising to starboard) the moment Re(K e^{iπ/2}) = −C44 k a
