@@ -27,8 +27,12 @@ fn run(args: &[String], stdin: &str) -> (i32, String, String) {
     run_within(args, stdin.as_bytes(), deadline)
 }
 
-/// [`run`] with its deadline in s and the standard input as bytes.
+/// [`run`] with its deadline in s and the standard input as bytes. The input is written and
+/// the outputs are read on threads of their own: a child that refuses at once and exits
+/// before reading its input (a broken pipe, not a failure of the test), or one that prints
+/// more than a pipe holds before it reads the rest, cannot fail or hang the test.
 fn run_within(args: &[String], stdin: &[u8], deadline: u64) -> (i32, String, String) {
+    use std::io::Read;
     let bin = std::env::var("HEELWAVE_BIN").unwrap_or(env!("CARGO_BIN_EXE_heelwave").into());
     let mut child = Command::new(bin)
         .args(args)
@@ -37,11 +41,23 @@ fn run_within(args: &[String], stdin: &[u8], deadline: u64) -> (i32, String, Str
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child.stdin.take().unwrap().write_all(stdin).unwrap();
+    let mut input = child.stdin.take().unwrap();
+    let bytes = stdin.to_vec();
+    // A write error means the child stopped reading (it exited): what it printed is checked.
+    let writer = std::thread::spawn(move || drop(input.write_all(&bytes)));
+    let drain = |mut r: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            let _ = r.read_to_end(&mut v);
+            String::from_utf8_lossy(&v).into_owned()
+        })
+    };
+    let out = drain(Box::new(child.stdout.take().unwrap()));
+    let err = drain(Box::new(child.stderr.take().unwrap()));
     let start = Instant::now();
-    loop {
-        if child.try_wait().unwrap().is_some() {
-            break;
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
         }
         if start.elapsed() > Duration::from_secs(deadline) {
             child.kill().unwrap();
@@ -53,12 +69,12 @@ fn run_within(args: &[String], stdin: &[u8], deadline: u64) -> (i32, String, Str
             );
         }
         std::thread::sleep(Duration::from_millis(20));
-    }
-    let out = child.wait_with_output().unwrap();
+    };
+    let _ = writer.join();
     (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
+        status.code().unwrap_or(-1),
+        out.join().unwrap(),
+        err.join().unwrap(),
     )
 }
 
