@@ -46,6 +46,12 @@ export function inputOf(msg) {
   return null;
 }
 
+/** A length the core states (a wave length), to the metre (one decimal under 10 m). */
+const whole = (t) => {
+  const v = Number(t);
+  return Number.isFinite(v) ? v.toLocaleString('en-GB', { maximumFractionDigits: v < 10 ? 1 : 0 }) : t;
+};
+
 const num = (t) => {
   const v = Number(t);
   return Number.isFinite(v) ? v.toLocaleString('en-GB', { maximumFractionDigits: 3 }) : t;
@@ -90,6 +96,13 @@ const PLAIN = [
     (m) => `The dimensions do not make a hull: ${m[3]}.`],
   [/`heeling\.shape` = [^:]+: is the weather criterion's sequence/, 'moment-by',
     () => 'The gust shape is the weather criterion’s: choose the wind cause for it, or a step or pulse.'],
+  // The sea held to the regular wave's breaking limit (the core's sea_state check_breaking).
+  [/`sea_state\.hs_m` = ([^:]+): gives a significant steepness Hs\/λp = ([\d.]+) at the peak period ([^ ]+) s \(λp = ([^ ]+) m\), above the breaking limit/, 'sea-state-hs-m',
+    (m) => `This sea would break: its steepness Hs/λp = ${num(m[1])} m / ${whole(m[4])} m = ${m[2]} (λp the wave length at the peak period ${num(m[3])} s) is over the breaking limit 1/7 (0.143). Enter a lower Hs or a longer period.`],
+  [/`sea_state\.hs_m` = ([^:]+): puts a component of height ([^ ]+) m at ([^ ]+) rad\/s \(λ = ([^ ]+) m\) into the band, steepness H\/λ = ([\d.]+), above the breaking limit/, 'sea-state-hs-m',
+    (m) => `One wave of this sea would break: its component ${num(m[2])} m high at ${num(m[3])} rad/s (λ ${whole(m[4])} m) has H/λ = ${m[5]}, over the breaking limit 1/7 (0.1429). Enter a lower Hs, or more components or a wider band (“More about the sea”).`],
+  [/`sea_state\.components\[(\d+)\]\.amplitude_m` = ([^:]+): gives steepness H\/λ = ([\d.]+) at ([^ ]+) rad\/s \(λ = ([^ ]+) m\), above the breaking limit/, 'sea-state-components',
+    (m) => `Component ${Number(m[1]) + 1} would break: amplitude ${num(m[2])} m at ${num(m[4])} rad/s (λ ${whole(m[5])} m) makes H/λ = ${m[3]}, steeper than the breaking limit 1/7 (0.143). Enter a smaller amplitude (the height is twice it) or a lower frequency.`],
   [/`sea_state\.tz_s` = ([^:]+): gives a peak period of ([^ ]+) s, outside \[1, 40\] s/, 'sea-period',
     (m) => `With this spectrum a zero-upcrossing period of ${num(m[1])} s means a peak period of ${num(m[2])} s, outside the 1–40 s the tool takes: enter a shorter or longer Tz, or give Tp instead.`],
   [/`sea_state\.omega_max_rad_s` = ([^:]+): must be above sea_state\.omega_min_rad_s \(([^ ]+) rad\/s\)/, 'sea-state-omega-max-rad-s',

@@ -17,6 +17,7 @@ import * as charts from './charts.js';
 import { showCriteria } from './officer-ui.js';
 import { offerWeatherTimeDomain } from './weather-td.js';
 import { GROUPS, fieldId } from './officer.js';
+import { SEA_NUMBERS, SEA_MORE } from './sea.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -78,6 +79,8 @@ function related(id) {
     // The officer's fields depend on each other (windage area and height, passengers, the cause).
     [...GROUPS['rules-fields'].map(fieldId), ...GROUPS['cause-fields'].map(fieldId), 'moment-by'],
     [...GROUPS['dims-fields'].map(fieldId), ...GROUPS['mesh-fields'].map(fieldId), 'hull'],
+    // The sea's breaking limit (the core's check of a sea state) is of Hs, the period, the band and the components together.
+    ['sea', 'sea-period', 'sea-period-by', 'sea-state-components', ...['sea_state.spectrum', ...SEA_NUMBERS, ...SEA_MORE].map(fieldId)],
   ];
   const out = new Set([id]);
   for (const g of groups) if (g.includes(id)) for (const x of g) out.add(x);

@@ -358,20 +358,53 @@ test('7. a stored bad value opens with its field marked and nothing left checkin
 
 // ---------------------------------------------------------------- 8
 
-test('8. a sea state of Hs 30 m at Tp 10 s gets the core\'s message next to the sea fields', { timeout: 120000 }, async () => {
-  // Passes once the core refuses the sea's breaking limit (Hs/λp ≈ 0.19): the page routes
-  // any message the core gives about a `sea_state` field to that field.
-  const { page, done } = await openPage();
-  await waitStatus(page, 'Simulation done');
-  await page.check('input[name="sea"][value="irregular"]');
-  await page.fill('#sea-state-hs-m', '30');
-  await page.fill('#sea-period', '10');
-  await page.waitForFunction(() => ['sea-state-hs-m-msg', 'sea-period-msg'].some((id) => document.getElementById(id).textContent), null, { timeout: 30000 });
-  const msg = await page.evaluate(() => ['sea-state-hs-m-msg', 'sea-period-msg'].map((id) => document.getElementById(id).textContent).join(' '));
-  assert.match(msg, /break|steep/i);
-  assert.doesNotMatch(msg, /`|sea_state\.|hs_m|tp_s/);
-  await page.locator('#fs-sea').screenshot({ path: path.join(shots, 'r3-8-sea-breaking.png') });
-  await done();
+test('8. a sea state of Hs 30 m at Tp 10 s gets the core\'s breaking-limit message by its fields, before and at Run, and nothing runs', { timeout: 180000 }, async () => {
+  // The core holds a sea to the regular wave's breaking limit (Hs/λp against 1/7: λp = 156 m
+  // at Tp 10 s, so Hs 30 m is 0.192). Its statics (hydrostatics resolve the whole scenario)
+  // refuse it after the change, before any Run, and the page says so in its words by the
+  // Hs field; Run is refused by the core with the same message, and no result appears.
+  const plain = (t) => {
+    assert.match(t, /^This sea would break: its steepness Hs\/λp = 30 m \/ 156 m = 0\.192 \(λp the wave length at the peak period 10 s\) is over the breaking limit 1\/7 \(0\.143\)\. Enter a lower Hs or a longer period\.$/, t);
+    assert.doesNotMatch(t, /`|sea_state|hs_m|tp_s|omega_\w+|_rad_s/, t);
+  };
+  const seaMsg = (page) => page.evaluate(() => ['sea-state-hs-m-msg', 'sea-period-msg']
+    .map((id) => document.getElementById(id).textContent).filter(Boolean).join(' '));
+  for (const [name, viewport] of [['desktop', DESKTOP], ['phone', PHONE]]) {
+    const { page, done } = await openPage({ viewport });
+    await waitStatus(page, 'Simulation done');
+    await page.check('input[name="sea"][value="irregular"]');
+    await page.fill('#sea-state-hs-m', '30');
+    await page.fill('#sea-period', '10');
+    // Before Run: the message by the field, the field marked, no "Ready" in the status line.
+    await page.waitForFunction(() => /break/.test(document.getElementById('sea-state-hs-m-msg').textContent), null, { timeout: 30000 });
+    plain(await seaMsg(page));
+    assert.equal(await page.getAttribute('#sea-state-hs-m', 'aria-invalid'), 'true');
+    assert.match(await page.getAttribute('#sea-state-hs-m-msg', 'title'), /^heelwave core: scenario field `sea_state\.hs_m` = 30: gives a significant steepness/);
+    assert.doesNotMatch(await page.textContent('#status'), /^Ready/);
+    await page.locator('#f-sea-state-hs-m').scrollIntoViewIfNeeded();
+    await shot(page, `r3-8-sea-breaking-${name}`);
+    // Run: refused, the same words by the field and in the status line, no result.
+    await page.click('#run-simulate');
+    await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
+      && /^Not run: /.test(document.getElementById('status').textContent), null, { timeout: 60000 });
+    plain((await page.textContent('#status')).replace(/^Not run: /, ''));
+    plain(await seaMsg(page));
+    assert.equal(await page.textContent('#sim-numbers'), '', 'no result of the refused sea');
+    assert.match(await page.textContent('#results-empty'), /^No result for the inputs on the form: /);
+    assert.equal(await page.isDisabled('#dl-csv'), true);
+    if (name === 'phone') {
+      // The message stays above the sticky Run bar.
+      await page.locator('#sea-state-hs-m').scrollIntoViewIfNeeded();
+      const m = await rect(page, '#sea-state-hs-m-msg');
+      const bar = await rect(page, '#run-bar');
+      assert.ok(m.bottom <= bar.top + 0.5, `the message (bottom ${m.bottom}) is above the Run bar (top ${bar.top})`);
+    }
+    await shot(page, `r3-8-sea-breaking-run-${name}`);
+    // A sea that does not break clears the message.
+    await page.fill('#sea-state-hs-m', '4');
+    await page.waitForFunction(() => document.getElementById('sea-state-hs-m-msg').textContent === '', null, { timeout: 30000 });
+    await done();
+  }
 });
 
 // ---------------------------------------------------------------- 9

@@ -76,3 +76,41 @@ test('a core message about a sea-state field lands by that field, in plain words
   assert.equal(M.explain('scenario field `sea_state.tp_s` = 10: is too short for Hs 30 m (steepness above 1/7)').id, 'sea-period');
   assert.equal(M.explain('scenario field `sea_state.components[2].amplitude_m` = 9: is steeper than 1/7').id, 'sea-state-components');
 });
+
+test('the core holds a sea to the breaking limit (its statics refuse it), and the page says it by the field with the core\'s figures', () => {
+  // The hydrostatics resolve the whole scenario, the sea with it: the page's statics after
+  // every change give this message before any Run.
+  const refused = (scenario) => {
+    try { hw.hydrostatics(scenario); } catch (e) { return e.message; }
+    return null;
+  };
+  // Hs 30 m at Tp 10 s: λp = g Tp²/2π = 156.13 m (g 9.81, the scenario's default), Hs/λp = 0.192.
+  const lambdaP = (9.81 * 10 * 10) / (2 * Math.PI);
+  const msg = refused({ sea_state: { hs_m: 30, tp_s: 10 } });
+  assert.match(msg, /^scenario field `sea_state\.hs_m` = 30: /);
+  const e = M.explain(msg);
+  assert.equal(e.id, 'sea-state-hs-m');
+  assert.equal(e.precise, msg);
+  const steep = Number(/ m = ([\d.]+) \(λp/.exec(e.text)[1]);
+  assert.ok(Math.abs(steep - 30 / lambdaP) < 5e-4, `${steep} against ${30 / lambdaP}`);
+  assert.equal(Number(/ \/ ([\d.]+) m = /.exec(e.text)[1]), Math.round(lambdaP), e.text);
+  assert.match(e.text, /^This sea would break: its steepness Hs\/λp = 30 m \/ 156 m = 0\.192 \(λp the wave length at the peak period 10 s\) is over the breaking limit 1\/7 \(0\.143\)\. Enter a lower Hs or a longer period\.$/);
+  assert.doesNotMatch(e.text, /`|sea_state|hs_m|tp_s/);
+  // Just under the limit (Hs/λp = 0.14), and a sea of the paper's kind: no word.
+  assert.equal(refused({ sea_state: { hs_m: 0.14 * lambdaP, tp_s: 10 } }), null);
+  assert.equal(refused({ sea_state: { hs_m: 4, tp_s: 9 } }), null);
+  assert.equal(refused({}), null);
+  // A sea under the limit (Hs/λp = 0.14) whose coarse band (5 components, γ 1) holds a short
+  // wave over it: the core names Hs and the band.
+  const band = refused({ sea_state: { hs_m: 0.14 * lambdaP, tp_s: 10, gamma: 1, component_count: 5 } });
+  const be = M.explain(band);
+  assert.equal(be.id, 'sea-state-hs-m', band);
+  assert.match(be.text, /^One wave of this sea would break: its component [\d.]+ m high at [\d.]+ rad\/s \(λ [\d.]+ m\) has H\/λ = 0\.14\d, over the breaking limit 1\/7 \(0\.1429\)\. Enter a lower Hs, or more components or a wider band/, be.text);
+  assert.doesNotMatch(be.text, /`|sea_state|hs_m|omega_\w+/);
+  // One explicit component 10 m high at 1.2 rad/s: λ = 2πg/ω² = 42.8 m, H/λ = 0.234.
+  const c = refused({ sea_state: { spectrum: 'components', components: [{ amplitude_m: 1, omega_rad_s: 0.5, phase_deg: 0 }, { amplitude_m: 5, omega_rad_s: 1.2, phase_deg: 0 }] } });
+  const ce = M.explain(c);
+  assert.equal(ce.id, 'sea-state-components', c);
+  assert.match(ce.text, /^Component 2 would break: amplitude 5 m at 1\.2 rad\/s \(λ 43 m\) makes H\/λ = 0\.23\d, steeper than the breaking limit/, ce.text);
+  assert.doesNotMatch(ce.text, /`|sea_state|amplitude_m|components\[/);
+});
