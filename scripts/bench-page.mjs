@@ -2,7 +2,9 @@
 // tests/e2e): for a fresh visit of the page (an empty cache, its own profile), the load event,
 // the module compiled and ready on the main thread, the statics drawn (hydrostatics, GZ) and
 // the first result (the default case simulated and shown), from the navigation's start; the
-// same with Chromium's CPU throttle (4×: a phone-like main thread). Medians of N visits.
+// same with Chromium's CPU throttle (4×: a phone-like main thread). Medians of N visits, at
+// the desktop size (1366×900) and the phone size (390×844), each row with the load average
+// (1 min) when its visits ended: the first answer depends on what else the machine runs.
 //
 // Before the timings: the size of each page's WebAssembly modules (the first, pkg/first/, and
 // the whole one, pkg/; raw and gzip -9) and the load average, which is printed again at the end.
@@ -60,8 +62,10 @@ function recorder() {
   tick();
 }
 
-async function visit(server, throttle) {
-  const context = await browser.newContext({ viewport: { width: 1366, height: 900 } });
+const SIZES = { desktop: { width: 1366, height: 900 }, phone: { width: 390, height: 844 } };
+
+async function visit(server, throttle, size) {
+  const context = await browser.newContext({ viewport: SIZES[size] });
   const page = await context.newPage();
   await page.addInitScript(recorder);
   if (throttle > 1) {
@@ -92,20 +96,21 @@ async function visit(server, throttle) {
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 const keys = ['load', 'module', 'statics', 'first'];
 console.log(`${n} fresh visits of each page and throttle, interleaved; medians, ms from navigation start:`);
-console.log('page | CPU throttle | load | module ready | statics drawn | first result');
-for (const throttle of [1, 4]) {
+console.log('page | size | CPU throttle | load | module ready | statics drawn | first result | each first result | load average (1 min)');
+for (const [size, throttle] of [['desktop', 1], ['phone', 1], ['desktop', 4], ['phone', 4]]) {
   const runs = dirs.map(() => []);
-  for (let i = 0; i < n; i++) for (const [k, server] of servers.entries()) runs[k].push(await visit(server, throttle));
+  for (let i = 0; i < n; i++) for (const [k, server] of servers.entries()) runs[k].push(await visit(server, throttle, size));
   dirs.forEach((d, k) => {
     const m = Object.fromEntries(keys.map((key) => [key, median(runs[k].map((r) => r[key]))]));
-    console.log(`${path.relative(root, d) || d} | ${throttle}× | ${keys.map((key) => m[key].toFixed(0)).join(' | ')}`);
+    const each = runs[k].map((r) => r.first.toFixed(0)).join(', ');
+    console.log(`${path.relative(root, d) || d} | ${size} | ${throttle}× | ${keys.map((key) => m[key].toFixed(0)).join(' | ')} | ${each} | ${os.loadavg()[0].toFixed(2)}`);
   });
   dirs.forEach((d, k) => {
     const names = [...new Set(runs[k].flatMap((r) => Object.keys(r.marks)))];
     if (!names.length) return;
     const at = (name, i) => median(runs[k].filter((r) => r.marks[name]).map((r) => r.marks[name][i]));
     names.sort((a, b) => at(a, 1) - at(b, 1));
-    console.log(`  ${path.relative(root, d) || d} at ${throttle}×, the page's marks (start–end, medians):`);
+    console.log(`  ${path.relative(root, d) || d} ${size} at ${throttle}×, the page's marks (start–end, medians):`);
     for (const name of names) {
       const [a, b] = [at(name, 0), at(name, 1)];
       console.log(`    ${name.slice(3).padEnd(26)} ${a === b ? `${b.toFixed(0)}` : `${a.toFixed(0)}–${b.toFixed(0)} (${(b - a).toFixed(0)})`}`);

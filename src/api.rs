@@ -941,6 +941,19 @@ pub fn probability(
     read: HullReader,
     progress: &mut dyn ProgressFn,
 ) -> Result<crate::outputs::ProbabilityOut> {
+    probability_watched(scenario, request, read, progress, &mut |_, _| {})
+}
+
+/// [`probability`], with `record(k, fraction)` while realisation k (from 0) is simulated
+/// before its onsets (the share of its start-up and record done, in hundredths, then 1):
+/// the page's progress during a long record. The same numbers as [`probability`].
+pub fn probability_watched(
+    scenario: &Scenario,
+    request: &crate::requests::ProbabilityRequest,
+    read: HullReader,
+    progress: &mut dyn ProgressFn,
+    record: &mut dyn FnMut(usize, f64),
+) -> Result<crate::outputs::ProbabilityOut> {
     use crate::analysis::dynamic_probability as dp;
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
@@ -989,6 +1002,7 @@ pub fn probability(
         share_of(request),
         &thresholds,
         &mut |d, t| progress(d, t),
+        record,
     )?;
     let mut out = crate::outputs::ProbabilityOut {
         onsets: request.onsets,

@@ -922,7 +922,18 @@ pub fn settle(case: &Case) -> Result<Settled> {
 /// [`settle`] to `t_end` (s): the start-up and, without a moment, as much of the record as
 /// the onsets branching from it need (`analysis::dynamic_probability`).
 pub fn settle_until(case: &Case, t_end: f64) -> Result<Settled> {
-    settle_with(case, t_end, None)
+    settle_with(case, t_end, None, &mut |_| {})
+}
+
+/// [`settle_until`], calling `on_step(t)` with the end time (s) of each accepted step: the
+/// same steps and the same record to the last bit (the hook only watches), for the progress
+/// of a long record (a probability run's realisations).
+pub fn settle_until_watched(
+    case: &Case,
+    t_end: f64,
+    on_step: &mut dyn FnMut(f64),
+) -> Result<Settled> {
+    settle_with(case, t_end, None, on_step)
 }
 
 /// The start-up of a single run ([`run`]): [`settle`], but it stops at the accepted step in
@@ -939,12 +950,18 @@ pub fn settle_to_onset(case: &Case) -> Result<Settled> {
         Onset::Crest(c) => (case.crest_x(c), 0.0),
         Onset::PhaseAtG(p) => (case.ship.lcg, p),
     };
-    settle_with(case, t_end, Some(onset))
+    settle_with(case, t_end, Some(onset), &mut |_| {})
 }
 
 /// The start-up to `t_end` (s), stopping early at the step in which the onset at hull x (m)
 /// and wave phase (rad) of `onset` falls (the test of [`onset_time_at_phase`], step by step).
-fn settle_with(case: &Case, t_end: f64, onset: Option<(f64, f64)>) -> Result<Settled> {
+/// `on_step(t)` after each accepted step (t: its end, s).
+fn settle_with(
+    case: &Case,
+    t_end: f64,
+    onset: Option<(f64, f64)>,
+    on_step: &mut dyn FnMut(f64),
+) -> Result<Settled> {
     let mut dense = DenseOutput::new();
     let mut memory_rows = Vec::new();
     let mut blown = None;
@@ -964,6 +981,7 @@ fn settle_with(case: &Case, t_end: f64, onset: Option<(f64, f64)>) -> Result<Set
             dense.push(s);
             memory_rows.extend_from_slice(rows);
             blown = case.diverged(s.t1, s.y1);
+            on_step(s.t1);
             if let Some((wave, (x, phase))) = &onset_wave {
                 if aim.is_none() && s.t1 >= case.t_settle {
                     let y_s = s.interpolate(case.t_settle);

@@ -240,19 +240,31 @@ pub fn sweep(
 /// exceeding each threshold (`api::probability`); options `{onsets, seeds, record_s,
 /// thresholds_deg, downflooding_deg, confidence}` (`downflooding_deg` null: the scenario's
 /// `criteria.downflooding_angle_deg`, the output's `downflooding_source` says which);
-/// `onProgress(done, total)` after each onset when given.
+/// `onProgress(done, total)` after each onset when given; `onRecord(k, fraction)` when given,
+/// while realisation k (from 0) is simulated before its onsets (the share done, in
+/// hundredths, then 1: `api::probability_watched`).
 #[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn probability(
     scenario: JsValue,
     options: JsValue,
     on_progress: Option<js_sys::Function>,
+    on_record: Option<js_sys::Function>,
 ) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
     let o: api::ProbabilityRequest = options_from(options, "probability options")?;
     let mut progress = progress_to(on_progress);
+    let mut record = move |k: usize, fraction: f64| {
+        if let Some(f) = &on_record {
+            let _ = f.call2(
+                &JsValue::NULL,
+                &JsValue::from(k as u32),
+                &JsValue::from(fraction),
+            );
+        }
+    };
     to_js(&with_hull(&s, |read| {
-        api::probability(&s, &o, read, &mut progress)
+        api::probability_watched(&s, &o, read, &mut progress, &mut record)
     })?)
 }
 

@@ -2,6 +2,9 @@
 //! count}) merged by `probability_merge` give exactly the whole run's samples and numbers,
 //! whatever the order of the shares; an incomplete or mixed set of shares is refused; the
 //! exceedance curve's confidence band holds the fraction of samples above each angle.
+//! The watched run (`probability_watched`, the page's progress) reports each realisation's
+//! record from its first hundredth to 1 before that realisation's onsets, and gives the same
+//! numbers to the last bit.
 
 use heelwave::api;
 use heelwave::requests::ProbabilityPart;
@@ -111,5 +114,49 @@ fn the_band_holds_the_fraction_above_each_angle_and_parts_are_checked() {
             .unwrap_err()
             .to_string();
         assert!(e.contains(field), "{e}");
+    }
+}
+
+#[test]
+fn the_watched_run_reports_its_records_before_their_onsets_and_gives_the_same_numbers() {
+    use std::sync::Mutex;
+    let s = Scenario::from_json(SMALL).unwrap();
+    let whole = api::probability(&s, &request(None), None, &mut |_, _| {}).unwrap();
+    // Every report in order: ('r', realisation, fraction) or ('o', onsets done, 0).
+    let log = Mutex::new(Vec::<(char, usize, f64)>::new());
+    let watched = api::probability_watched(
+        &s,
+        &request(None),
+        None,
+        &mut |d, _| log.lock().unwrap().push(('o', d, 0.0)),
+        &mut |k, f| log.lock().unwrap().push(('r', k, f)),
+    )
+    .unwrap();
+    assert_eq!(watched.t_moment_s, whole.t_moment_s);
+    assert_eq!(watched.dynamic_angle_deg, whole.dynamic_angle_deg);
+    let log = log.into_inner().unwrap();
+    for k in 0..2 {
+        let records: Vec<f64> = log
+            .iter()
+            .filter(|e| e.0 == 'r' && e.1 == k)
+            .map(|e| e.2)
+            .collect();
+        // Many steps of the record, each a hundredth more, the last one 1.
+        assert!(records.len() > 20, "realisation {k}: {records:?}");
+        assert!(records.windows(2).all(|w| w[1] > w[0]), "{records:?}");
+        assert_eq!(records.last(), Some(&1.0));
+        // The record of realisation k ends before its first onset (7 onsets a realisation)
+        // and after the last onset of the one before.
+        let end = log.iter().position(|e| *e == ('r', k, 1.0)).unwrap();
+        let first_onset = log
+            .iter()
+            .position(|e| *e == ('o', 7 * k + 1, 0.0))
+            .unwrap();
+        assert!(end < first_onset, "{log:?}");
+        if k > 0 {
+            let last_before = log.iter().position(|e| *e == ('o', 7 * k, 0.0)).unwrap();
+            let start = log.iter().position(|e| e.0 == 'r' && e.1 == k).unwrap();
+            assert!(last_before < start, "{log:?}");
+        }
     }
 }

@@ -156,7 +156,7 @@ export class Engine {
     if (m.type === 'need-extras') { this.#sendExtras(); return; }
     const job = this.jobs.get(m.id);
     if (!job) return;
-    if (m.type === 'progress') { job.onProgress?.(m.done, m.total); return; }
+    if (m.type === 'progress') { job.onProgress?.(m.done, m.total, m.record); return; }
     this.jobs.delete(m.id);
     if (this.measured < MEASURED_JOBS && m.span) { this.measured++; measure(`hw:${this.name} ${job.kind}`, m.span); }
     if (m.type === 'result') job.resolve(m.result);
@@ -249,20 +249,29 @@ export class Pool {
    * The core's `probability` split over the pool: worker k of n runs every realisation and
    * the onsets k, k + n, … of each (options `part`), and the core merges the shares
    * (`probabilityMerge`) into the whole run's numbers, the same as one worker would give.
-   * `onProgress(done, total)` counts the onsets of all the workers.
+   * `onProgress(done, total, records)` counts the onsets of all the workers; `records` is
+   * how much of the realisations' records the slowest worker has simulated (every worker
+   * simulates every realisation before branching its onsets there: 1.5 is the first whole
+   * and half the second), which moves while no onset can be done.
    */
   async probability(scenario, options, onProgress) {
     const n = Pool.probabilityWorkers(options);
     const engines = this.size(n);
     const total = options.onsets * options.seeds;
+    const done = new Array(n).fill(0);
+    const records = new Array(n).fill(0);
+    const report = (k, d, record) => {
+      if (record) records[k] = record[0] + record[1];
+      else if (d !== undefined) done[k] = d;
+      onProgress?.(done.reduce((a, b) => a + b, 0), total, Math.min(...records));
+    };
     if (n === 1) {
-      const result = await engines[0].call('probability', { scenario, options }, (d) => onProgress?.(d, total));
+      const result = await engines[0].call('probability', { scenario, options }, (d, _t, record) => report(0, d, record));
       return { result, workers: 1 };
     }
-    const done = new Array(n).fill(0);
     const parts = await Promise.all(engines.map((e, k) => e.call(
       'probability', { scenario, options: { ...options, part: { index: k, count: n } } },
-      (d) => { done[k] = d; onProgress?.(done.reduce((a, b) => a + b, 0), total); },
+      (d, _t, record) => report(k, d, record),
     )));
     const result = await engines[0].call('probabilityMerge', { parts });
     return { result, workers: n };

@@ -13,7 +13,7 @@ import * as charts from './charts.js';
 import { explain, message, plainNames } from './messages.js';
 import { readForm, saveState, fmt } from './form.js';
 import { numberBox, caseCaption } from './results.js';
-import { checkOptions, PROBABILITY_RANGES, ROLL_STATS_RANGES } from './sea.js';
+import { checkOptions, PROBABILITY_RANGES, ROLL_STATS_RANGES, timeLeft } from './sea.js';
 import { pace, notePace } from './runs.js';
 import { setBusyButton } from './sea-needs.js';
 import { probabilityCsv, rollStatsCsv, saveText } from './downloads.js';
@@ -222,7 +222,7 @@ async function startProbability(ctx, ui) {
     const shown = seconds < 100 ? Math.round(seconds) : Math.round(seconds / 10) * 10;
     $('prob-ask-text').textContent = `This run will take about ${shown} s on ${workers} worker${workers > 1 ? 's' : ''} `
       + `(${options.onsets.toLocaleString('en-GB')} onsets × ${options.seeds} realisation${options.seeds > 1 ? 's' : ''} of ${options.record_s} s `
-      + `on ${est.panels.toLocaleString('en-GB')} panels); start it?`;
+      + `on ${est.panels.toLocaleString('en-GB')} panels; ${estimateBasis()}); start it?`;
     $('prob-ask').hidden = false;
     $('prob-ask-yes').onclick = () => { $('prob-ask').hidden = true; busy(true); go(); };
     $('prob-ask-no').onclick = () => { $('prob-ask').hidden = true; st.textContent = 'Not run.'; };
@@ -232,32 +232,65 @@ async function startProbability(ctx, ui) {
   go();
 }
 
+/**
+ * The basis of a time the page gives before it has measured anything of a run: the core's
+ * estimate (`estimateCost`, the native reference core) times this machine's pace, measured on
+ * the last run here, or the module's usual 1.3 before any.
+ */
+export function estimateBasis() {
+  return session.pace == null
+    ? 'the core’s estimate × 1.3 (no run measured on this machine yet)'
+    : 'the core’s estimate at the speed this machine ran its last case';
+}
+
 /** Run the probability on the pool, with its progress, and show it. */
 async function runProbability(ctx, ui, f, options, seconds, est, share) {
   const { msg, st, bar, label, busy } = ui;
   const total = options.onsets * options.seeds;
+  const seeds = options.seeds;
   const workers = Pool.probabilityWorkers(options);
-  st.textContent = `Running the realisations on ${workers} worker${workers > 1 ? 's' : ''} (about ${Math.max(1, Math.round(seconds))} s)…`;
+  const about = Math.max(1, Math.round(seconds));
+  st.textContent = `Running the realisations on ${workers} worker${workers > 1 ? 's' : ''} (about ${about} s: ${estimateBasis()})…`;
   const t0 = performance.now();
-  // Progress from the first second: each worker first simulates its realisations' records
-  // (no onset is done meanwhile), then branches its onsets; the bar follows the time against
-  // the estimate until the onsets' count overtakes it, and the line says both.
+  // Progress from the first second: each worker simulates a realisation's record (its share
+  // done reported by the core), then branches its onsets there (each onset reported), then
+  // the next realisation. The time left is measured from those as soon as it can be (the
+  // first record's time, the onsets' pace), else the core's estimate at this machine's pace.
   let done = 0;
+  let records = 0;
+  let firstRecordS = null;
+  // When the workers' first word came (the whole module loaded and the first hundredth of
+  // the first record simulated): the run's pace is measured from there.
+  let started = null;
   const tick = () => {
     const t = (performance.now() - t0) / 1000;
+    const run = started == null ? 0 : t - started;
+    if (firstRecordS == null && records >= 1) firstRecordS = run;
+    const left = started == null ? null : timeLeft({ t: run, records, seeds, done, total, firstRecordS, seconds });
     bar.max = 1;
-    bar.value = Math.max(done / total, Math.min(0.95, t / seconds));
-    label.textContent = `${done} of ${total} onsets · ${fmt(t, 0)} s of about ${Math.max(1, Math.round(seconds))} s`
-      + (done ? '' : ' (simulating the records of the realisations first)');
+    bar.value = left == null ? Math.min(0.95, t / seconds) : Math.min(0.99, t / (t + left));
+    const inRecord = records < seeds && (records === 0 || records > Math.floor(records));
+    const k = Math.min(seeds, Math.floor(records) + 1);
+    const phase = inRecord && done < total
+      ? ` · simulating the sea’s record ${k} of ${seeds}: ${Math.round(100 * (records - Math.floor(records)))} %`
+      : '';
+    const time = left == null
+      ? `${fmt(t, 0)} s of about ${about} s (${estimateBasis()})`
+      : `${fmt(t, 0)} s, about ${Math.max(1, Math.round(left))} s left (measured on this run)`;
+    label.textContent = `${done} of ${total} onsets${phase} · ${time}`;
   };
   tick();
   const timer = setInterval(tick, 500);
   try {
     pool ??= new Pool(ctx.module);
-    const { result } = await pool.probability(f.scenario, options, (d) => {
+    const { result } = await pool.probability(f.scenario, options, (d, _total, r) => {
       done = d;
+      records = r ?? records;
+      if (started == null) started = (performance.now() - t0) / 1000;
       tick();
-      st.textContent = `Branching from the realisations: ${done} of ${total} onsets done…`;
+      st.textContent = done
+        ? `Branching from the realisations: ${done} of ${total} onsets done…`
+        : `Simulating the sea’s realisations on ${workers} worker${workers > 1 ? 's' : ''} before the first onsets…`;
     });
     const s = (performance.now() - t0) / 1000;
     notePace(est, s / Math.max(1, share));

@@ -130,6 +130,9 @@ export function showSim(r) {
   numberBox(dl, 'Largest roll', r.max_roll_deg, '°');
   numberBox(dl, 'Mean roll (2nd half)', r.mean_roll_deg, '°');
   numberBox(dl, 'Still-water energy balance', ref, '°');
+  const damping = $('sim-damping');
+  damping.hidden = false;
+  damping.textContent = dampingText(r.damping, fmt);
   const more = $('sim-more');
   more.replaceChildren();
   numberBox(more, 'Moment on at', r.t_moment_s, 's');
@@ -143,7 +146,6 @@ export function showSim(r) {
   numberBox(more, 'Wave length λ', r.wave_length_m, 'm');
   numberBox(more, 'Wave height H', r.wave_height_m, 'm', { digits: 2 });
   numberBox(more, 'Capsize angle', r.capsize_angle_deg, '°');
-  showDamping(more, r.damping);
   numberBox(more, 'Start-up until', r.settle_time_s, 's');
   numberBox(more, 'Integrator steps', `${r.stats.accepted_steps} (+${r.stats.rejected_steps} rejected)`, '', { text: true });
   const notes = $('sim-notes');
@@ -165,27 +167,40 @@ const DAMPING_SOURCES = {
 };
 
 /**
- * The roll damping the run used, beside the roll: α and β with where they come from, and for
- * Ikeda's estimate its components' shares of the equivalent damping at the reference roll
- * amplitude (the core's `damping` object; absent when it is the hull file's, as for the
- * built-in hulls, whose α and β are then those of the hull file).
+ * Whole percentages of `values` (≥ 0) that add up to 100 (the largest remainders round up),
+ * so that a list of shares never reads 101 %.
  */
-function showDamping(dl, d) {
-  if (!d) {
-    numberBox(dl, 'Roll damping', 'from the hull file (α and β of its particulars)', '', { text: true });
-    return;
-  }
-  numberBox(dl, 'Roll damping α', d.alpha_per_s, '1/s', { digits: 4 });
-  numberBox(dl, 'Roll damping β', d.beta_per_rad, '1/rad', { digits: 4 });
-  numberBox(dl, 'Roll damping from', DAMPING_SOURCES[d.source] ?? d.source, '', { text: true });
+export function percentShares(values) {
+  const total = values.reduce((a, v) => a + v, 0);
+  if (!(total > 0)) return values.map(() => 0);
+  const exact = values.map((v) => (100 * v) / total);
+  const out = exact.map(Math.floor);
+  let left = 100 - out.reduce((a, v) => a + v, 0);
+  const order = exact.map((v, i) => [v - Math.floor(v), i]).sort((x, y) => y[0] - x[0]);
+  for (const [, i] of order) { if (left <= 0) break; out[i] += 1; left -= 1; }
+  return out;
+}
+
+/**
+ * The roll damping a run used, in one sentence shown beside the roll: α and β with where
+ * they come from, and for Ikeda's estimate its components' shares of the equivalent damping
+ * at the reference roll amplitude, largest first (the core's `damping` object; absent when it
+ * is the hull file's, as for the built-in hulls). `fmt(value, digits)` writes a number.
+ */
+export function dampingText(d, fmt) {
+  if (!d) return 'Roll damping of this run: the hull file’s α and β (its particulars).';
+  let text = `Roll damping of this run: α ${fmt(d.alpha_per_s, 4)} per second and β ${fmt(d.beta_per_rad, 4)} per radian, ${DAMPING_SOURCES[d.source] ?? d.source}`;
   const c = d.ikeda?.components;
-  if (!c) return;
-  const parts = [['friction', c.friction], ['wave making', c.wave], ['eddies', c.eddy], ['lift', c.lift],
-    ['bilge keels', c.bilge_keel_normal + c.bilge_keel_hull_pressure]];
-  const total = parts.reduce((a, [, v]) => a + v, 0);
-  if (!(total > 0)) return;
-  const text = parts.filter(([, v]) => v > 0).map(([n, v]) => `${n} ${Math.round(100 * v / total)} %`).join(', ');
-  numberBox(dl, `Damping at ${fmt(d.ikeda.reference_amplitude_deg, 0)}° roll`, text, '', { text: true });
+  if (c) {
+    const parts = [['friction', c.friction], ['wave making', c.wave], ['eddies', c.eddy], ['lift', c.lift],
+      ['bilge keels', c.bilge_keel_normal + c.bilge_keel_hull_pressure]];
+    const pct = percentShares(parts.map(([, v]) => Math.max(0, v)));
+    const shown = parts.map(([n], i) => [n, pct[i]]).filter(([, p]) => p > 0).sort((x, y) => y[1] - x[1]);
+    if (shown.length) {
+      text += `; at ${fmt(d.ikeda.reference_amplitude_deg, 0)}° of roll its damping is ${shown.map(([n, p]) => `${n} ${p} %`).join(', ')}`;
+    }
+  }
+  return `${text}.`;
 }
 
 /**
@@ -200,6 +215,8 @@ export function voidSim(reason) {
   session.simStatics = null;
   for (const id of ['capsize-banner', 'moment-cause']) { $(id).hidden = true; $(id).textContent = ''; }
   $('sim-numbers').replaceChildren();
+  $('sim-damping').hidden = true;
+  $('sim-damping').textContent = '';
   $('sim-more').replaceChildren();
   $('sim-notes').replaceChildren();
   const empty = $('results-empty');

@@ -130,3 +130,21 @@ export function checkOptions(o, ranges = PROBABILITY_RANGES) {
   }
   return bad;
 }
+
+/**
+ * The time left of a probability run (s) from what it has measured so far, or null before it
+ * can tell: `t` s elapsed, `records` of the `seeds` realisations' records simulated (the
+ * slowest worker's), `done` of `total` onsets. A record takes the time the first one took
+ * (or, during the first, the elapsed time over its share done); an onset the time left over
+ * from the records over the onsets done. Measured once the first record is a tenth done, and
+ * for the onsets once a few are done; until then the onsets are counted at the core's
+ * estimate (`seconds`, the whole run) less the records measured.
+ */
+export function timeLeft({ t, records, seeds, done, total, firstRecordS, seconds }) {
+  const tr = firstRecordS ?? (records >= 0.1 ? t / records : null);
+  if (tr == null) return null;
+  const inRecords = tr * records;
+  const perOnset = done >= 3 ? Math.max(0, t - inRecords) / done
+    : Math.max(0, seconds - tr * seeds) / Math.max(1, total);
+  return (seeds - records) * tr + (total - done) * perOnset;
+}

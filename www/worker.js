@@ -116,8 +116,11 @@ const jobs = {
     (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
   // The statistics of a sea state (probability.js): a share of a probability run split over
   // the pool, the merge of the shares, the roll maxima without the moment.
+  // Progress per onset, and while a realisation's record is simulated (before its onsets can
+  // branch) the share of it done: `record` [realisation from 0, fraction].
   probability: (m, hw) => hw.probability(m.scenario, m.options,
-    (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),
+    (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total }),
+    (k, fraction) => self.postMessage({ type: 'progress', id: m.id, record: [k, fraction] })),
   probabilityMerge: (m, hw) => hw.probabilityMerge(m.parts),
   rollStats: (m, hw) => hw.rollStats(m.scenario, m.options,
     (done, total) => self.postMessage({ type: 'progress', id: m.id, done, total })),

@@ -145,7 +145,11 @@ fn with_seed(case: &Case, seed: u64, inputs: &crate::inputs::Inputs) -> Result<C
 }
 
 /// The realisation of one seed without the moment: start-up and `record_s` seconds.
-fn realisation(case: &Case, record_s: f64) -> Result<simulation::Settled> {
+fn realisation(
+    case: &Case,
+    record_s: f64,
+    on_step: &mut dyn FnMut(f64),
+) -> Result<simulation::Settled> {
     let mut c = case.clone();
     let t_end = case.t_settle + record_s;
     let te = case.encounter_period();
@@ -156,7 +160,7 @@ fn realisation(case: &Case, record_s: f64) -> Result<simulation::Settled> {
         &case.options,
         t_end,
     );
-    simulation::settle_until(&c, t_end)
+    simulation::settle_until_watched(&c, t_end, on_step)
 }
 
 /// The thresholds of a request: 30°, 40°, the deck-edge immersion angle and the vanishing
@@ -241,7 +245,11 @@ impl OnsetShare {
 }
 
 /// `probability`: the plan's onsets on each realisation of each of `seeds` (those of
-/// `share`), thresholds `thresholds`. `progress(done, total)` after each onset.
+/// `share`), thresholds `thresholds`. `progress(done, total)` after each onset;
+/// `record(k, fraction)` while realisation k (from 0) is simulated, before its onsets: the
+/// share of its start-up and record done, at every hundredth and at 1 (the onsets wait for
+/// the whole record, so without it a long record shows no progress at all).
+#[allow(clippy::too_many_arguments)]
 pub fn probability(
     case: &Case,
     inputs: &crate::inputs::Inputs,
@@ -250,6 +258,7 @@ pub fn probability(
     share: OnsetShare,
     thresholds: &[Threshold],
     progress: &mut dyn FnMut(usize, usize),
+    record: &mut dyn FnMut(usize, f64),
 ) -> Result<Probability> {
     let OnsetPlan {
         onsets,
@@ -261,9 +270,20 @@ pub fn probability(
     let slot = record_s / onsets as f64;
     let total = seeds.len() * share.of(onsets);
     let sign = if case.moment() >= 0.0 { 1.0 } else { -1.0 };
-    for &seed in seeds {
+    for (k, &seed) in seeds.iter().enumerate() {
         let c = with_seed(case, seed, inputs)?;
-        let settled = realisation(&c, record_s)?;
+        let t_end = c.t_settle + record_s;
+        let mut shown = 0;
+        let settled = realisation(&c, record_s, &mut |t| {
+            let hundredths = ((t / t_end).clamp(0.0, 1.0) * 100.0) as usize;
+            if hundredths > shown {
+                shown = hundredths;
+                record(k, hundredths as f64 / 100.0);
+            }
+        })?;
+        if shown < 100 {
+            record(k, 1.0);
+        }
         stats += settled.stats;
         // The onsets' stream is the seed's, apart from the phases' (a fixed offset key).
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6f6e_7365_7473_0001);
@@ -446,7 +466,7 @@ pub fn roll_stats(
     let mut t_start = 0.0;
     for (i, &seed) in seeds.iter().enumerate() {
         let c = with_seed(case, seed, inputs)?;
-        let settled = realisation(&c, record_s)?;
+        let settled = realisation(&c, record_s, &mut |_| {})?;
         stats += settled.stats;
         let n = (record_s / ROLL_SAMPLE_S).floor() as usize + 1;
         let t: Vec<f64> = (0..n)

@@ -434,12 +434,39 @@ test('9. probability progress from the first second, and an estimate within 1.5�
   await page.waitForFunction(() => /s of about \d+ s/.test(document.getElementById('prob-progress-label').textContent), null, { timeout: 5000 });
   assert.ok(Date.now() - clicked < 1500, 'the progress line is there within the first second');
   const first = await page.evaluate(() => ({ label: document.getElementById('prob-progress-label').textContent, bar: document.getElementById('prob-progress').value }));
-  await page.waitForFunction(() => document.getElementById('prob-progress-box').hidden, null, { timeout: 280000 });
+  // The line every half second until the end: it must move from the start (the record's share
+  // before any onset can be done) and never stand still for long (no stall between the
+  // realisations), and once measured say the time left from this run.
+  const samples = [];
+  for (;;) {
+    const s = await page.evaluate(() => ({
+      hidden: document.getElementById('prob-progress-box').hidden,
+      label: document.getElementById('prob-progress-label').textContent,
+      t: performance.now(),
+    }));
+    if (s.hidden) break;
+    samples.push(s);
+    if (samples.length === 2) await shot(page, 'r3-9-probability-record-desktop');
+    await page.waitForTimeout(500);
+    assert.ok(samples.length < 600, 'the run ends');
+  }
+  const progressOf = (l) => { const m = /^(\d+) of \d+ onsets(?: · simulating the sea’s record (\d+) of \d+: (\d+) %)?/.exec(l); return m ? [Number(m[1]), Number(m[2] ?? 0), Number(m[3] ?? 0)] : null; };
+  const moved = samples.map((x) => progressOf(x.label));
+  assert.ok(moved.every(Boolean), `every line reads its progress: ${samples.map((x) => x.label).join(' | ')}`);
+  const early = samples.filter((x) => x.t - samples[0].t < 3000).map((x) => progressOf(x.label));
+  assert.ok(early.some(([d, , pct]) => d > 0 || pct > 0), `progress within the first 3 s: ${samples.slice(0, 6).map((x) => x.label).join(' | ')}`);
+  // Never more than 4 s without the onsets or the record's share moving.
+  let last = samples[0];
+  for (const x of samples) {
+    if (x.label.replace(/ · \d+ s.*$/, '') !== last.label.replace(/ · \d+ s.*$/, '')) last = x;
+    assert.ok(x.t - last.t < 4000, `no stall: "${last.label}" for ${((x.t - last.t) / 1000).toFixed(1)} s`);
+  }
+  assert.ok(samples.some((x) => /s left \(measured on this run\)/.test(x.label)), 'the time left is measured on the run');
+  assert.match(first.label, /about \d+ s \(the core’s estimate/, 'the first estimate says its basis');
   const statusAt = await page.textContent('#prob-status');
   assert.match(statusAt, /^Done in ([\d.]+) s/, await page.textContent('#prob-msg'));
   const measured = Number(/^Done in ([\d.]+) s/.exec(statusAt)[1]);
   const said = Number(/about (\d+) s/.exec(first.label)[1]);
-  assert.ok(first.bar > 0 || /simulating the records/.test(first.label), `progress from the start: ${first.label}`);
   assert.ok(measured / said < 1.5 && said / measured < 1.5, `estimated about ${said} s, took ${measured} s`);
   await page.locator('#panel-prob').screenshot({ path: path.join(shots, 'r3-9-probability-done.png') });
   await done();
@@ -449,10 +476,12 @@ test('9. probability progress from the first second, and an estimate within 1.5�
 test('the roll damping a run used is shown beside the roll: the hull file\'s, or Ikeda\'s estimate for a ship from its dimensions', { timeout: 240000 }, async () => {
   const { page, done } = await openPage();
   await waitStatus(page, 'Simulation done');
-  assert.match(await page.textContent('#sim-more'), /Roll damping\s*from the hull file/);
+  // Beside the roll numbers, not folded away under "More about this run".
+  assert.ok(await page.isVisible('#sim-damping'), 'the damping line is on screen with the roll');
+  assert.match(await page.textContent('#sim-damping'), /the hull file’s α and β/);
   await page.selectOption('#hull', 'dimensions');
   await page.selectOption('#hull-spec-form', 'cargo');
-  for (const [id, v] of [['lpp-m', '120'], ['beam-m', '20'], ['draft-m', '7'], ['depth-m', '10'], ['block-coefficient', '0.7'], ['midship-coefficient', '0.98']]) {
+  for (const [id, v] of [['lpp-m', '120'], ['beam-m', '20'], ['draft-m', '7'], ['depth-m', '10'], ['block-coefficient', '0.7'], ['midship-coefficient', '0.9899']]) {
     await page.fill(`#hull-spec-${id}`, v);
   }
   await page.selectOption('#hydro', 'none');
@@ -460,15 +489,21 @@ test('the roll damping a run used is shown beside the roll: the hull file\'s, or
   await page.click('#run-simulate');
   await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
     && /^Simulation done/.test(document.getElementById('status').textContent), null, { timeout: 180000 });
-  const more = await page.textContent('#sim-more');
+  assert.ok(await page.isVisible('#sim-damping'));
+  const more = await page.textContent('#sim-damping');
   assert.match(more, /Ikeda/, more);
-  const alpha = Number(/Roll damping α\s*([\d.]+)/.exec(more)?.[1]);
+  const alpha = Number(/α ([\d.]+) per second/.exec(more)?.[1]);
   assert.ok(alpha > 0, `a nonzero α: ${more}`);
-  assert.match(more, /friction \d+ %.*eddies \d+ %/, more);
-  await page.locator('#sim-more').scrollIntoViewIfNeeded();
+  assert.match(more, /β [\d.]+ per radian/, more);
+  // The shares are the core's components' (the same run's `damping` in the JSON), whole
+  // percentages adding up to 100.
+  const pcts = [...more.matchAll(/(\d+) %/g)].map((m) => Number(m[1]));
+  assert.ok(/eddies \d+ %/.test(more) && /friction \d+ %/.test(more), more);
+  assert.equal(pcts.reduce((a, b) => a + b, 0), 100, more);
+  await page.locator('#sim-damping').scrollIntoViewIfNeeded();
   await shot(page, 'r3-damping-desktop');
   await page.setViewportSize(PHONE);
-  await page.locator('#sim-more').scrollIntoViewIfNeeded();
+  await page.locator('#sim-damping').scrollIntoViewIfNeeded();
   await shot(page, 'r3-damping-phone');
   await done();
 });

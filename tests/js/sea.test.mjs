@@ -132,3 +132,18 @@ test('the sea line\'s figures are the core\'s (seaFigures): λp = g Tp²/2π, Tp
   assert.equal(c.tp_s, null);
   assert.throws(() => hw.seaFigures({}), /no sea_state/);
 });
+
+test('the time left of a probability run is measured on the run: the first record, then the onsets', () => {
+  // Before a tenth of the first record: nothing measured, the page gives the core's estimate.
+  assert.equal(S.timeLeft({ t: 0.5, records: 0.05, seeds: 2, done: 0, total: 100, firstRecordS: null, seconds: 20 }), null);
+  // A quarter of the first of 2 records in 2 s: a record takes 8 s; the onsets at the
+  // estimate less the records (20 − 16 s over 100 onsets): 1.75 × 8 + 100 × 0.04 = 18 s.
+  const a = S.timeLeft({ t: 2, records: 0.25, seeds: 2, done: 0, total: 100, firstRecordS: null, seconds: 20 });
+  assert.ok(Math.abs(a - 18) < 1e-9, a);
+  // The first record took 8 s, then 10 onsets in 5 s: 0.5 s an onset; left one record and 90
+  // onsets: 8 + 45 = 53 s, whatever the estimate said.
+  const b = S.timeLeft({ t: 13, records: 1, seeds: 2, done: 10, total: 100, firstRecordS: 8, seconds: 20 });
+  assert.ok(Math.abs(b - 53) < 1e-9, b);
+  // Done: nothing left.
+  assert.equal(S.timeLeft({ t: 66, records: 2, seeds: 2, done: 100, total: 100, firstRecordS: 8, seconds: 20 }), 0);
+});
