@@ -354,6 +354,10 @@ export function markStale(f) {
     fig.classList.toggle('is-stale', simStale);
     fig.querySelector('.stale-note').hidden = !simStale;
   }
+  // The hydrostatics of an earlier form (new ones computing, or the form refused) are dimmed
+  // until the statics of this one land, so that no card reads as another hull's numbers.
+  const staticsStale = !!(session.statics && session.staticsCase) && now !== JSON.stringify(session.staticsCase);
+  $('hydro-card').classList.toggle('is-stale', staticsStale);
   const last = session.lastSweep;
   const sweepStale = !!last && (now !== JSON.stringify(last.scenario) || JSON.stringify(f.ui.sweep) !== JSON.stringify(last.sweep));
   $('sweep-stale').hidden = !sweepStale;

@@ -140,6 +140,7 @@ async function runStatics(f, before = { runs: session.runsStarted, status: $('st
     showMsgs(f.errors);
     fillOwnLoading(r);
     showHydro(r, f);
+    markStale(readForm());
     if (r.heelingError && !showCoreError(r.heelingError, 'field')) setMsg('moment-value', explain(r.heelingError).text, r.heelingError);
     if (!performance.getEntriesByName('hw:statics-drawn').length) performance.mark('hw:statics-drawn');
     // The GZ chart in a task of its own (a result arriving meanwhile is shown first), unless

@@ -484,12 +484,17 @@ test('the roll damping a run used is shown beside the roll: the hull file\'s, or
   for (const [id, v] of [['lpp-m', '120'], ['beam-m', '20'], ['draft-m', '7'], ['depth-m', '10'], ['block-coefficient', '0.7'], ['midship-coefficient', '0.9899']]) {
     await page.fill(`#hull-spec-${id}`, v);
   }
+  // Until the new hull's statics land, the DTMB 5415's hydrostatics are dimmed, not shown as
+  // this form's.
+  assert.ok(await page.evaluate(() => document.getElementById('hydro-card').classList.contains('is-stale')), 'the earlier hull\'s hydrostatics are dimmed');
   await page.selectOption('#hydro', 'none');
   await page.waitForTimeout(400);
   await page.click('#run-simulate');
   await page.waitForFunction(() => !document.getElementById('run-simulate').disabled
     && /^Simulation done/.test(document.getElementById('status').textContent), null, { timeout: 180000 });
   assert.ok(await page.isVisible('#sim-damping'));
+  await page.waitForFunction(() => !document.getElementById('hydro-card').classList.contains('is-stale')
+    && /cargo/.test(document.getElementById('hull-name').textContent), null, { timeout: 60000 });
   const more = await page.textContent('#sim-damping');
   assert.match(more, /Ikeda/, more);
   const alpha = Number(/α ([\d.]+) per second/.exec(more)?.[1]);
