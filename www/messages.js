@@ -136,6 +136,8 @@ export const WORDS = {
   'loading.lcg_m': 'LCG', 'loading.kxx_m': 'Roll radius of gyration kxx', 'loading.kyy_m': 'Pitch radius of gyration kyy',
   water: 'Water', 'water.density_kg_m3': 'Water density', 'water.gravity_m_s2': 'Gravity',
   damping: 'Roll damping', 'damping.alpha_per_s': 'Roll damping α', 'damping.beta_per_rad': 'Roll damping β',
+  bilge_keels: 'Bilge keels', 'bilge_keels.length_m': 'Length of each bilge keel', 'bilge_keels.breadth_m': 'Breadth of each bilge keel',
+  'bilge_keels.distance_from_roll_axis_m': 'Distance of the bilge keels from the roll axis',
   wave: 'Wave', 'wave.omega_rad_s': 'Wave frequency ω', 'wave.height_m': 'Wave height H', 'wave.steepness': 'Wave steepness H/λ',
   'wave.heading_deg': 'Heading', sea_state: 'Sea state', 'sea_state.heading_deg': 'Heading',
   'sea_state.components[].amplitude_m': 'Amplitude of a component', 'sea_state.components[].omega_rad_s': 'Frequency of a component',
