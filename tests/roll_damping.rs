@@ -349,13 +349,3 @@ fn bilge_keel_area_has_one_source() {
     .to_string();
     assert!(e.contains("bilge_keels"), "{e}");
 }
-
-/// Regenerates `validation/VALIDATION.md` (the paper's runs; slow: run by hand with
-/// `cargo test --profile ci --test roll_damping -- --ignored write_validation`), as
-/// `heelwave reproduce --out validation` writes it, without the figures.
-#[test]
-#[ignore]
-fn write_validation() {
-    let text = heelwave::reproduce::validation_markdown(&mut |s| eprintln!("{s}")).unwrap();
-    std::fs::write("validation/VALIDATION.md", text).unwrap();
-}

@@ -175,6 +175,8 @@ function wire() {
       const v = parseNumber(t.value);
       if (Number.isFinite(v)) $('speed-ms').value = fmtIn(Number((v * KNOT).toFixed(4)));
     }
+    // Typing another heading chooses it.
+    if (t.id === 'heading-other') document.querySelector('input[name="heading"][value="other"]').checked = true;
     if (t.type !== 'radio' && t.type !== 'checkbox' && t.tagName !== 'SELECT') onChange(t.id);
   });
   form.addEventListener('change', (e) => {

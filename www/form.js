@@ -184,7 +184,7 @@ function readSeaOrWave({ s, u, num, errors, g, W }) {
     s.wave = null;
   } else if (sea === 'irregular') {
     s.wave = null;
-    readSea(s, num, errors, Number(radio('heading')));
+    readSea(s, num, errors, readHeading(num));
   } else {
     const wave = { ...session.schema.waveDefaults, ...(session.base.wave || {}) };
     u.waveBy = $('wave-by').value;
@@ -201,7 +201,7 @@ function readSeaOrWave({ s, u, num, errors, g, W }) {
     const h = u.heightBy === 'height' ? num('height-value', 'wave.height_m') : num('height-value', 'wave.steepness');
     wave.height_m = u.heightBy === 'height' ? h : null;
     wave.steepness = u.heightBy === 'steepness' ? h : null;
-    wave.heading_deg = Number(radio('heading'));
+    wave.heading_deg = readHeading(num);
     s.wave = wave;
   }
 
@@ -417,6 +417,33 @@ function writeLoading(s, ui) {
 
 }
 
+/** The heading's radio values other than "other" (deg). */
+const HEADINGS = [180, 135, 90, 45, 0];
+
+/**
+ * The heading (deg) the form gives: a radio's value, or the number typed beside "another
+ * heading" (read through `num`, so a bad value gets the core's message on the heading field).
+ */
+function readHeading(num) {
+  const r = radio('heading');
+  if (r !== 'other') return Number(r);
+  return num('heading-other', 'wave.heading_deg');
+}
+
+/**
+ * Show `deg` (the scenario's heading, as given): the radio of that very angle, else "another
+ * heading" with the angle typed, so a link's 90° or −60° never opens as another heading.
+ */
+function writeHeading(deg) {
+  const d = Number(deg);
+  if (HEADINGS.includes(d)) {
+    setRadio('heading', d);
+  } else {
+    setRadio('heading', 'other');
+    setVal('heading-other', d);
+  }
+}
+
 /** Still water, a regular wave (as ω, period or length typed) or a sea state, and the heading. */
 function writeSeaOrWave(s, ui) {
   const w = s.wave;
@@ -437,7 +464,7 @@ function writeSeaOrWave(s, ui) {
   $('height-by').value = ui.heightBy;
   setVal('height-value', wave.height_m != null ? wave.height_m : (wave.steepness ?? session.schema.waveDefaults.steepness));
   const heading = s.sea_state && !w ? (s.sea_state.heading_deg ?? 180) : wave.heading_deg;
-  setRadio('heading', Math.cos((heading * Math.PI) / 180) < 0 ? 180 : 0);
+  writeHeading(heading);
 
 }
 

@@ -4,6 +4,7 @@
 // (tests/js/results.test.mjs).
 import { session } from './session.js';
 import { fmt, fmtIn, saveState, readForm } from './form.js';
+import { headingWords } from './units.js';
 import * as charts from './charts.js';
 import * as state from './state.js';
 import { lookup } from './glossary.js';
@@ -316,7 +317,7 @@ export function runName(f, pageDefault, taken) {
   const parts = [];
   if (!s.wave) parts.push('still water', `${fmtIn(Number(s.speed_m_s.toFixed(2)))} m/s`);
   else {
-    parts.push(Math.cos((s.wave.heading_deg * Math.PI) / 180) < 0 ? 'head' : 'following');
+    parts.push(headingWords(s.wave.heading_deg, true));
     parts.push(`${fmtIn(Number(s.speed_m_s.toFixed(2)))} m/s`);
     if (s.wave.height_m != null) parts.push(`H=${fmtIn(Number(s.wave.height_m.toFixed(2)))} m`);
     else if (s.wave.steepness > 0) parts.push(`H=λ/${fmtIn(Number((1 / s.wave.steepness).toFixed(1)))}`);
@@ -381,7 +382,7 @@ export function caseCaption(f, hydro = null, sim = null) {
   else if (!s.wave) parts.push('still water');
   else {
     const w = s.wave;
-    const sea = Math.cos((w.heading_deg * Math.PI) / 180) < 0 ? 'head sea' : 'following sea';
+    const sea = headingWords(w.heading_deg);
     const h = w.height_m != null ? `H ${fmt(w.height_m, 2)} m` : `H/λ ${w.steepness > 0 ? `1/${fmt(1 / w.steepness, 1)}` : '0'}`;
     parts.push(`${sea} ω ${fmt(w.omega_rad_s, 4)} rad/s, ${h}`);
   }

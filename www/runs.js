@@ -72,7 +72,7 @@ function afterPaint(f) {
 /** Inputs whose core messages a change of `id` may make out of date. */
 function related(id) {
   const groups = [
-    ['wave-value', 'height-value', 'wave-by', 'height-by', 'sea', 'heading'],
+    ['wave-value', 'height-value', 'wave-by', 'height-by', 'sea', 'heading', 'heading-other'],
     ['moment-value', 'moment-by', 'displacement', 'draft', 'load-by'],
     ['displacement', 'draft', 'kg', 'lcg', 'kxx', 'kyy', 'alpha', 'beta', 'load-by', 'loading', 'hull', 'mesh', 'mesh-stations'],
     ['speed-ms', 'speed-kn'], ['sweep-from', 'sweep-to', 'sweep-step'],

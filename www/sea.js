@@ -4,6 +4,7 @@
 // (session.schema); this module only names the fields and reads or writes the text of the
 // components. Pure functions, no DOM: unit-tested in Node (tests/js/sea.test.mjs).
 import { inRange, rangeText } from './schema.js';
+import { headingWords } from './units.js';
 
 /** The form's label of each `sea_state` field it shows. */
 export const SEA_LABELS = {
@@ -91,7 +92,7 @@ export function componentsText(list) {
 
 /** The sea in a few words, for the caption of a chart: “JONSWAP Hs 4 m Tp 10 s γ 3.3, seed 1, head sea”. */
 export function seaCaption(sea, fmt) {
-  const heading = Math.cos(((sea.heading_deg ?? 180) * Math.PI) / 180) < 0 ? 'head sea' : 'following sea';
+  const heading = headingWords(sea.heading_deg);
   if (sea.spectrum === 'components') {
     const n = sea.components?.length ?? 0;
     return `${heading} of ${n} explicit component${n === 1 ? '' : 's'}`;

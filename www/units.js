@@ -2,7 +2,8 @@
 // own functions (the wasm module's periodOfOmega, omegaOfPeriod, wavelengthOfOmega,
 // omegaOfWavelength: deep water, λ = 2π g/ω²), so the page and the core cannot disagree; the
 // knot is exact by definition (1852 m per hour). A range of the core's field is turned into
-// the unit the user types in by the same conversions (`convertRange`).
+// the unit the user types in by the same conversions (`convertRange`). The heading's words
+// (`headingWords`) are labels of the angle, as the core's own.
 // No DOM: unit-tested in Node with the module loaded (tests/js/units.test.mjs).
 import { fmtLimit } from './schema.js';
 
@@ -67,4 +68,21 @@ export function convertedRangeText(range, unit) {
   if (range.min) return `${range.min.exclusive ? 'above' : 'at least'} ${r(range.min)}${u}`;
   if (range.max) return `${range.max.exclusive ? 'below' : 'at most'} ${r(range.max)}${u}`;
   return 'a number';
+}
+
+/**
+ * The heading `deg` (deg) in words for captions and legends, with `short` the one-word form
+ * of a head or following sea ("head", "following"): a label, folded to (−180°, 180°] as the
+ * core's own words are; an angle without a name of its own is given as a number.
+ */
+export function headingWords(deg, short = false) {
+  let d = Number(deg ?? 180) % 360;
+  if (d > 180) d -= 360;
+  if (d <= -180) d += 360;
+  if (d === 180) return short ? 'head' : 'head sea';
+  if (d === 0) return short ? 'following' : 'following sea';
+  const side = d > 0 ? 'starboard' : 'port';
+  const a = Math.abs(d);
+  const kind = a === 90 ? 'beam sea' : a === 135 ? 'bow quartering sea' : a === 45 ? 'stern quartering sea' : null;
+  return kind ? `${kind} from ${side}` : `sea at heading ${Number(d.toPrecision(12))}°`;
 }

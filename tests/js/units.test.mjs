@@ -32,3 +32,20 @@ test('a range converted to a period swaps its ends; knots are exact', () => {
   const v = S.buildSchema(hw.schema().fields).byPath.get('speed_m_s');
   assert.equal(U.convertedRangeText(U.convertRange(v, (x) => x / U.KNOT), 'kn'), 'at least 0 and at most 58.3 kn');
 });
+
+test('the heading in words: named headings, both sides, folded angles, others as a number', () => {
+  const { headingWords } = U;
+  assert.equal(headingWords(180), 'head sea');
+  assert.equal(headingWords(-180), 'head sea');
+  assert.equal(headingWords(0), 'following sea');
+  assert.equal(headingWords(360), 'following sea');
+  assert.equal(headingWords(180, true), 'head');
+  assert.equal(headingWords(0, true), 'following');
+  assert.equal(headingWords(90), 'beam sea from starboard');
+  assert.equal(headingWords(-90), 'beam sea from port');
+  assert.equal(headingWords(270), 'beam sea from port');
+  assert.equal(headingWords(135), 'bow quartering sea from starboard');
+  assert.equal(headingWords(-45), 'stern quartering sea from port');
+  assert.equal(headingWords(60), 'sea at heading 60°');
+  assert.equal(headingWords(undefined), 'head sea');
+});
