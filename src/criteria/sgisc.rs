@@ -378,7 +378,20 @@ fn rows(r: &Level1) -> Vec<CriterionRow> {
         r.r_pr,
         "-",
     );
-    p.note = Some(CAVEAT.to_string());
+    // δGM1/GM without a positive GM is 0/0 or of the wrong sign: the value is null, said why.
+    let no_ratio = |row: &CriterionRow| {
+        row.value.is_none().then(|| {
+            if r.gm_m > 0.0 {
+                "value null: δGM1/GM is not a finite number (GM in the wave could not be formed) and the row fails; ".to_string()
+            } else {
+                format!(
+                    "value null: GM = {} m is not positive, so δGM1/GM has no meaning (the ship is not stable upright) and the row fails; ",
+                    crate::error::shown_number(r.gm_m)
+                )
+            }
+        })
+    };
+    p.note = Some(format!("{}{CAVEAT}", no_ratio(&p).unwrap_or_default()));
     p.alternative = Some(PARAMETRIC_KEY.into());
     out.push(p);
     let mut ps = CriterionRow::at_most(
@@ -392,7 +405,11 @@ fn rows(r: &Level1) -> Vec<CriterionRow> {
         r.r_pr,
         "-",
     );
-    ps.note = Some(simplified_note(s, CAVEAT));
+    ps.note = Some(format!(
+        "{}{}",
+        no_ratio(&ps).unwrap_or_default(),
+        simplified_note(s, CAVEAT)
+    ));
     if !s.applicable {
         ps.pass = false;
     }
