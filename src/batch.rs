@@ -1011,7 +1011,7 @@ mod tests {
         .unwrap_err();
         assert_eq!(
             e.to_string(),
-            "option `options (onsets)` = -1: invalid value: integer `-1`, expected a whole number (0 or more)"
+            "option `options (onsets)` = -1: must be a whole number of onsets, 1 or more, in digits (no sign, fraction or exponent)"
         );
         let e = run_command("heeling", &sc, &serde_json::json!({"x": 1}), None, None).unwrap_err();
         assert!(e.to_string().contains("heeling takes no options"), "{e}");

@@ -510,7 +510,60 @@ impl Scenario {
         });
         let (rho, g) = (self.water.density_kg_m3, self.water.gravity_m_s2);
         let kg = self.kg_with_free_surface(&hull, kg, mass, &mut notes)?;
-        Ok((Ship::new(hull, mass, kg, lcg, kxx, kyy, rho, g), notes))
+        let ship = Ship::new(hull, mass, kg, lcg, kxx, kyy, rho, g);
+        self.floats_at_all(&ship)?;
+        Ok((ship, notes))
+    }
+
+    /// A ship so light that it floats on a film of water (under a hundredth of its hull's
+    /// volume) may have no equilibrium the mesh resolves: found here, at once (a few
+    /// milliseconds, only for such a ship), and said of the field the user gave (a draught
+    /// is named as the draught, not as the displacement derived from it), before any
+    /// command's work.
+    fn floats_at_all(&self, ship: &Ship) -> Result<()> {
+        let fraction = ship.volume_needed() / ship.hull.mesh.volume_and_centroid().0;
+        if fraction >= 10.0 * crate::hydrostatics::LIGHTEST_FRACTION {
+            return Ok(());
+        }
+        match crate::hydrostatics::equilibrium(ship, 0.0) {
+            Err(Error::NoConvergence(_)) => {
+                let (field, given) = self.mass_field(&ship.hull);
+                let derived = if field == "loading.displacement_t" {
+                    String::new()
+                } else {
+                    format!(
+                        "gives a displacement of {} t, which ",
+                        crate::error::shown_number(ship.mass / 1000.0)
+                    )
+                };
+                Err(Error::field(
+                    field,
+                    given,
+                    format!(
+                        "{derived}is too light for {} to float on its mesh: {} % of its volume, a film of water in which no equilibrium is found; give a larger displacement (t) or draught (m)",
+                        crate::error::user_text(&ship.hull.name),
+                        crate::error::shown_number(100.0 * fraction)
+                    ),
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The field that set the displacement, as the user gave it (or the hull file's, or the
+    /// assumed draught), with its value in its own units, for the messages.
+    fn mass_field(&self, hull: &Hull) -> (&'static str, String) {
+        match (self.loading.displacement_t, self.loading.draft_m) {
+            (Some(d), _) => ("loading.displacement_t", format!("{d}")),
+            (None, Some(t)) => ("loading.draft_m", format!("{t}")),
+            (None, None) => match hull.particulars.displacement_t {
+                Some(d) => ("the hull file's particulars.displacement_t", format!("{d}")),
+                None => (
+                    "the assumed draught (40 % of the hull's height)",
+                    format!("{:.3}", 0.4 * hull.height_m()),
+                ),
+            },
+        }
     }
 
     /// KG (m) raised by the free-surface moment FSM/Δ (`loading.free_surface_moment_t_m`),

@@ -904,7 +904,7 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             "draught of 1e-300 m (names the draught too)",
             vec!["hydrostatics", "-"],
             r#"{"loading":{"draft_m":1e-300}}"#.into(),
-            "or loading.draft_m (m)",
+            "scenario field `loading.draft_m` = 1e-300: gives a displacement of 127.04 t, which is too light",
         ),
         (
             "component count -1 (no Rust type)",
@@ -1031,6 +1031,94 @@ fn byte_order_mark_at_the_start_of_a_scenario_is_accepted() {
     let p = tmp("bom.json", "\u{feff}{}".as_bytes());
     let (code, _, err) = run(&["hydrostatics".to_string(), p], "");
     assert_eq!(code, 0, "{err}");
+}
+
+/// Issue 28, cause 4 on the command line and cause 5 in the criteria: a value clap cannot
+/// read is said in one line naming the option and what it may be (it was clap's three lines
+/// with Rust's `invalid digit found in string`, and a negative number was "unexpected
+/// argument '-5'"); a ship too light for any equilibrium is refused naming the field the
+/// user gave (it was the equilibrium's failure naming both fields); a δGM1/GM row left null
+/// by a GM that is not positive says why.
+#[test]
+fn command_line_values_light_ships_and_null_rows_are_said() {
+    let s = |x: &str| x.to_string();
+    let cases: Vec<(Vec<String>, &str, &str, &str)> = vec![
+        (
+            vec![s("probability"), s("--onsets"), s("-1"), s("-")],
+            "{}",
+            "option `--onsets` = \"-1\": must be a whole number of onsets, 1 or more",
+            "invalid digit",
+        ),
+        (
+            vec![s("roll-stats"), s("--seeds"), s("1.5"), s("-")],
+            "{}",
+            "option `--seeds` = \"1.5\": must be a whole number of seeds, 1 or more",
+            "invalid digit",
+        ),
+        (
+            vec![s("probability"), s("--threshold"), s("abc"), s("-")],
+            "{}",
+            "option `--threshold` = \"abc\": must be a number",
+            "float literal",
+        ),
+        (
+            vec![s("probability"), s("--record"), s("-5"), s("-")],
+            "{}",
+            "option `--record (record_s)` = -5: must be between 10 and 36000 s",
+            "unexpected argument",
+        ),
+        (
+            vec![s("gz"), s("--bogus"), s("-")],
+            "{}",
+            "unexpected argument '--bogus' found (heelwave --help lists",
+            "Usage:",
+        ),
+        (
+            vec![s("hydrostatics"), s("-")],
+            r#"{"loading":{"displacement_t":100}}"#,
+            "scenario field `loading.displacement_t` = 100: is too light for DTMB 5415 to float on its mesh",
+            "loading.draft_m",
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (args, stdin, needle, never) in &cases {
+        let (code, out, err) = run(args, stdin);
+        let line = err.trim_end();
+        if code == 0
+            || !out.is_empty()
+            || line.lines().count() != 1
+            || !line.contains(needle)
+            || line.contains(never)
+        {
+            failures.push(format!(
+                "{}: exit {code}, stderr `{line}`: lacks `{needle}` or has `{never}`",
+                args.join(" ")
+            ));
+        }
+    }
+    // GM = −2.5 m: both δGM1/GM rows are null, fail, and say why.
+    let (code, out, err) = run(&[s("criteria"), s("-")], r#"{"loading":{"kg_m":12}}"#);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows: Vec<&serde_json::Value> = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["quantity"].as_str().unwrap_or("").starts_with("δGM1/GM"))
+        .collect();
+    if rows.len() != 2
+        || !rows.iter().all(|r| {
+            r["value"].is_null()
+                && r["pass"] == false
+                && r["note"]
+                    .as_str()
+                    .unwrap_or("")
+                    .starts_with("value null: GM = -2.50475 m is not positive")
+        })
+    {
+        failures.push(format!("δGM1/GM rows at GM < 0: {rows:?}"));
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 /// Issue 28: fields checked against each other, not one by one. Each case was accepted
@@ -1239,7 +1327,7 @@ fn batch_options_and_tiny_numbers_are_said_in_the_users_terms() {
     let e1 = lines[0]["error"].as_str().unwrap();
     assert!(e1.starts_with("option `options (onsets)` = -1:"), "{e1}");
     assert!(
-        e1.contains("expected a whole number (0 or more)") && !e1.contains("usize"),
+        e1.contains("must be a whole number of onsets, 1 or more") && !e1.contains("usize"),
         "{e1}"
     );
     let e2 = lines[1]["error"].as_str().unwrap();

@@ -695,8 +695,93 @@ mod cli {
         }
     }
 
+    /// The command line as clap reads it, with negative numbers taken as values (so that
+    /// `--record -5` is refused by the option's own check, in its words, not as an unknown
+    /// option `-5`).
+    fn command_line() -> clap::Command {
+        let negative = |a: clap::Arg| {
+            if a.get_action().takes_values() {
+                a.allow_negative_numbers(true)
+            } else {
+                a
+            }
+        };
+        <Cli as clap::CommandFactory>::command()
+            .mut_args(negative)
+            .mut_subcommands(move |c| c.mut_args(negative))
+    }
+
+    /// Whole-number options and what they may be (the rest that take numbers are decimal
+    /// numbers).
+    const WHOLE_OPTIONS: [(&str, &str); 3] = [
+        ("onsets", "a whole number of onsets, 1 or more"),
+        ("seeds", "a whole number of seeds, 1 or more"),
+        (
+            "threads",
+            "a whole number of threads, 0 (every core) or more",
+        ),
+    ];
+
+    /// A command line clap refuses, said in one line in the user's words: an option's value
+    /// that is not a number names the option, the value and what it may be (never Rust's
+    /// `invalid digit found in string`); anything else is clap's first line, with where to
+    /// look. Help and version are printed as clap prints them.
+    fn command_line_error(e: clap::Error) -> ExitCode {
+        use clap::error::{ContextKind, ContextValue, ErrorKind};
+        if matches!(
+            e.kind(),
+            ErrorKind::DisplayHelp
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+        ) {
+            e.exit();
+        }
+        let context = |k: ContextKind| match e.get(k) {
+            Some(ContextValue::String(s)) => Some(s.clone()),
+            _ => None,
+        };
+        let line = match (
+            e.kind(),
+            context(ContextKind::InvalidArg),
+            context(ContextKind::InvalidValue),
+        ) {
+            (ErrorKind::ValueValidation | ErrorKind::InvalidValue, Some(arg), Some(value)) => {
+                let option = arg.split_whitespace().next().unwrap_or(&arg).to_string();
+                let id = option.trim_start_matches('-').replace('-', "_");
+                let reason = match WHOLE_OPTIONS.iter().find(|(o, _)| *o == id) {
+                    Some((_, words)) => {
+                        format!("must be {words}, in digits (no sign, fraction or exponent)")
+                    }
+                    None => "must be a number (decimal, e.g. 600 or 1.5e2)".to_string(),
+                };
+                Error::option(
+                    &option,
+                    format!("\"{}\"", heelwave::error::user_text(&value)),
+                    reason,
+                )
+                .to_string()
+            }
+            _ => {
+                let text = e.to_string();
+                let first = text.lines().next().unwrap_or("").trim();
+                format!(
+                    "{} (heelwave --help lists the commands, heelwave COMMAND --help their options)",
+                    heelwave::error::user_text(first.strip_prefix("error: ").unwrap_or(first))
+                )
+            }
+        };
+        eprintln!("heelwave: error: {line}");
+        ExitCode::from(e.exit_code().clamp(1, 255) as u8)
+    }
+
     pub fn main() -> ExitCode {
-        let cli = Cli::parse();
+        let parsed = command_line()
+            .try_get_matches()
+            .and_then(|m| <Cli as clap::FromArgMatches>::from_arg_matches(&m));
+        let cli = match parsed {
+            Ok(cli) => cli,
+            Err(e) => return command_line_error(e),
+        };
         match run(cli) {
             Ok(code) => code,
             Err(e) => {

@@ -105,6 +105,16 @@ fn options_of<T: Serialize + for<'de> Deserialize<'de>>(defaults: T, given: &Val
         });
         let why = crate::error::quoted_user_text(&crate::error::serde_words(&e.to_string()));
         match culprit {
+            // The whole-number options at the top of a request are counts (onsets, seeds):
+            // said as such, not as the type that holds them.
+            Some((k, v)) if base.get(k).is_some_and(Value::is_u64) => Error::option(
+                &format!("options ({})", crate::error::user_text(k)),
+                v,
+                format!(
+                    "must be a whole number of {}, 1 or more, in digits (no sign, fraction or exponent)",
+                    crate::error::user_text(k)
+                ),
+            ),
             Some((k, v)) => {
                 Error::option(&format!("options ({})", crate::error::user_text(k)), v, why)
             }
