@@ -205,7 +205,7 @@ pub fn serde_words(message: &str) -> String {
         ("f64", "a number"),
         ("f32", "a number"),
     ];
-    let mut out = message.to_string();
+    let mut out = struct_words(message);
     for (rust, words) in WORDS {
         let from = format!("expected {rust}");
         let mut at = 0;
@@ -221,6 +221,31 @@ pub fn serde_words(message: &str) -> String {
         }
     }
     out
+}
+
+/// serde's `expected struct Name` (and `expected struct Name with 10 elements`) said as
+/// what the user may write: an object with named fields.
+fn struct_words(message: &str) -> String {
+    let mut out = String::new();
+    let mut rest = message;
+    while let Some(i) = rest.find("expected struct ") {
+        out += &rest[..i];
+        let after = &rest[i + "expected struct ".len()..];
+        let name_end = after
+            .find(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .unwrap_or(after.len());
+        let mut tail = &after[name_end..];
+        if let Some(t) = tail.strip_prefix(" with ") {
+            if let Some(k) = t.find(" elements") {
+                if t[..k].chars().all(|c| c.is_ascii_digit()) {
+                    tail = &t[k + " elements".len()..];
+                }
+            }
+        }
+        out += "expected an object with named fields (`{\"name\": value, …}`)";
+        rest = tail;
+    }
+    out + rest
 }
 
 /// A number in words of an output (a cause, a hull's name): its shortest round-trip digits,
@@ -280,6 +305,14 @@ mod tests {
         assert_eq!(
             serde_words("invalid type: string \"a\", expected f64"),
             "invalid type: string \"a\", expected a number"
+        );
+        assert_eq!(
+            serde_words("invalid type: integer `5`, expected struct HeelingCause at line 1"),
+            "invalid type: integer `5`, expected an object with named fields (`{\"name\": value, …}`) at line 1"
+        );
+        assert_eq!(
+            serde_words("invalid length 0, expected struct HullSpec with 10 elements at line 1"),
+            "invalid length 0, expected an object with named fields (`{\"name\": value, …}`) at line 1"
         );
         // Not a type name: left alone.
         assert_eq!(serde_words("expected u8x"), "expected u8x");

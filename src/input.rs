@@ -113,7 +113,8 @@ where
     D: serde::Deserializer<'de>,
     T: serde::Deserialize<'de>,
 {
-    deserializer.deserialize_map(ObjectVisitor::<T>(what, std::marker::PhantomData))
+    // `any`, not `map`: serde_json then hands a list to `visit_seq`, which says so.
+    deserializer.deserialize_any(ObjectVisitor::<T>(what, std::marker::PhantomData))
 }
 
 /// Deserialize a list of structs, each only from a JSON object (see [`object`]).
@@ -168,11 +169,59 @@ impl<'de, T: serde::Deserialize<'de>> serde::de::Visitor<'de> for ObjectVisitor<
     fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         write!(
             f,
-            "{} as an object with named fields (`{{\"name\": value, …}}`), not a list",
+            "{} as an object with named fields (`{{\"name\": value, …}}`)",
             self.0
         )
     }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, _: A) -> std::result::Result<T, A::Error> {
+        Err(serde::de::Error::custom(format!(
+            "{} must be an object with named fields (`{{\"name\": value, …}}`), not a list",
+            self.0
+        )))
+    }
     fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> std::result::Result<T, A::Error> {
         T::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+    }
+}
+
+/// serde_json's message for a JSON document it cannot read as `T`, with what serde_json says
+/// without naming anything made plain: a name-valued field (`mesh`, a `kind`) given a number,
+/// a list or an object makes it say only "expected value at line L column C"; the field
+/// before that place is named, with the value found there.
+pub fn serde_json_words(text: &str, e: &serde_json::Error) -> String {
+    let message = e.to_string();
+    if !message.starts_with("expected value at line")
+        || serde_json::from_str::<serde_json::Value>(text).is_err()
+    {
+        return message;
+    }
+    let Some(line) = text.lines().nth(e.line().saturating_sub(1)) else {
+        return message;
+    };
+    let before: String = line.chars().take(e.column().saturating_sub(1)).collect();
+    let after: String = line
+        .chars()
+        .skip(e.column().saturating_sub(1))
+        .take_while(|c| !matches!(c, ',' | '}' | ']') && !c.is_whitespace())
+        .collect();
+    // The last `"key":` before the place.
+    let key = before.rfind(':').and_then(|colon| {
+        let head = before[..colon].trim_end().strip_suffix('"')?;
+        let open = head.rfind('"')?;
+        Some(head[open + 1..].to_string())
+    });
+    let found = match after.chars().next() {
+        Some('[') => "a list".to_string(),
+        Some('{') => "an object".to_string(),
+        _ => format!("`{}`", user_text(&after)),
+    };
+    match key {
+        Some(k) => format!(
+            "`{}` must be one of its names, as text in quotes, not {found} at line {} column {}",
+            user_text(&k),
+            e.line(),
+            e.column()
+        ),
+        None => message,
     }
 }

@@ -80,6 +80,15 @@ fn lent_hull(scenario: &Scenario) -> Option<Arc<Hull>> {
 /// the loading, and translate every other field into SI core types.
 pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
     scenario.validate()?;
+    // What needs no hull is checked before the hull is read and meshed: a sea past breaking
+    // or a bad `hydrodynamics` is refused at once, whatever the mesh costs.
+    let hydrodynamics = Hydrodynamics::parse(&scenario.hydrodynamics)?;
+    let sea = scenario
+        .sea_state
+        .as_ref()
+        .map(|s| s.resolve(scenario.water.gravity_m_s2))
+        .transpose()?;
+    let officer = officer_inputs(scenario)?;
     let hull = scenario.load_hull(read)?;
     let (ship, mut notes) = scenario.ship(hull)?;
     check_weights(scenario, &ship)?;
@@ -104,15 +113,11 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
         (None, None) => None,
     };
     Ok(Inputs {
-        hydrodynamics: Hydrodynamics::parse(&scenario.hydrodynamics)?,
+        hydrodynamics,
         radiation: scenario.radiation,
         roll_damping: scenario.damping_of(&ship.hull),
         wave: scenario.wave.as_ref().map(|w| regular_wave(w, g)),
-        sea: scenario
-            .sea_state
-            .as_ref()
-            .map(|s| s.resolve(g))
-            .transpose()?,
+        sea,
         speed: scenario.speed_m_s,
         moment: Moment {
             lever,
@@ -122,7 +127,7 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
             phase_at_g: h.phase_at_g_deg.map(f64::to_radians),
             cause,
         },
-        officer: officer_inputs(scenario)?,
+        officer,
         free_surface_rise_m: scenario.loading.free_surface_moment_t_m * 1000.0 / ship.mass,
         duration: scenario.duration_s,
         initial_heel: scenario.initial_heel_deg.to_radians(),

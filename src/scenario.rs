@@ -699,8 +699,8 @@ impl Scenario {
                 "must be a JSON object `{{\"field\": value, …}}`, not a document starting with `{first}`"
             )));
         }
-        let s: Scenario =
-            serde_json::from_str(text).map_err(|e| Error::scenario(&e.to_string()))?;
+        let s: Scenario = serde_json::from_str(text)
+            .map_err(|e| Error::scenario(&crate::input::serde_json_words(text, &e)))?;
         Ok(s)
     }
 

@@ -589,7 +589,7 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             "decay record with a non-number",
             vec!["decay-fit", &csv_bad],
             String::new(),
-            "decay_csv",
+            "error: decay record /",
         ),
         (
             "scenario file missing",
@@ -767,7 +767,7 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             "loading given as an array",
             vec!["heeling", "-"],
             r#"{"loading":[7.555]}"#.into(),
-            "`loading` as an object",
+            "`loading` must be an object",
         ),
         (
             "whole scenario as an array",
@@ -779,7 +779,7 @@ fn every_bad_input_gets_a_clear_one_line_answer() {
             "wave given as an array",
             vec!["simulate", "-"],
             r#"{"wave":[0.6,2]}"#.into(),
-            "`wave` as an object",
+            "`wave` must be an object",
         ),
         (
             "unknown field whose name holds ANSI escapes",
@@ -1038,40 +1038,80 @@ fn byte_order_mark_at_the_start_of_a_scenario_is_accepted() {
 /// with Rust's `invalid digit found in string`, and a negative number was "unexpected
 /// argument '-5'"); a ship too light for any equilibrium is refused naming the field the
 /// user gave (it was the equilibrium's failure naming both fields); a δGM1/GM row left null
-/// by a GM that is not positive says why.
+/// by a GM that is not positive says why; serde's Rust words (`expected struct
+/// HeelingCause`, a bare `expected value` for a name given as a number) said as what to
+/// write; a sea past breaking refused before the hull is read; a decay file's errors said of
+/// the file, not of a "scenario field".
 #[test]
 fn command_line_values_light_ships_and_null_rows_are_said() {
     let s = |x: &str| x.to_string();
     let cases: Vec<(Vec<String>, &str, &str, &str)> = vec![
         (
             vec![s("probability"), s("--onsets"), s("-1"), s("-")],
-            "{}",
+            "",
             "option `--onsets` = \"-1\": must be a whole number of onsets, 1 or more",
             "invalid digit",
         ),
         (
             vec![s("roll-stats"), s("--seeds"), s("1.5"), s("-")],
-            "{}",
+            "",
             "option `--seeds` = \"1.5\": must be a whole number of seeds, 1 or more",
             "invalid digit",
         ),
         (
             vec![s("probability"), s("--threshold"), s("abc"), s("-")],
-            "{}",
+            "",
             "option `--threshold` = \"abc\": must be a number",
             "float literal",
         ),
         (
             vec![s("probability"), s("--record"), s("-5"), s("-")],
-            "{}",
+            "",
             "option `--record (record_s)` = -5: must be between 10 and 36000 s",
             "unexpected argument",
         ),
         (
             vec![s("gz"), s("--bogus"), s("-")],
-            "{}",
+            "",
             "unexpected argument '--bogus' found (heelwave --help lists",
             "Usage:",
+        ),
+        (
+            vec![s("hydrostatics"), s("-")],
+            r#"{"heeling":{"cause":5}}"#,
+            "invalid type: integer `5`, expected an object with named fields",
+            "struct",
+        ),
+        (
+            vec![s("hydrostatics"), s("-")],
+            r#"{"mesh":5}"#,
+            "`mesh` must be one of its names, as text in quotes, not `5`",
+            "expected value",
+        ),
+        (
+            vec![s("hydrostatics"), s("-")],
+            r#"{"loading":5}"#,
+            "expected `loading` as an object with named fields",
+            "not a list",
+        ),
+        (
+            // A sea past breaking is refused before the hull is read (or meshed).
+            vec![s("simulate"), s("-")],
+            r#"{"hull":"/no/such/hull.stl","sea_state":{"hs_m":30,"tp_s":1}}"#,
+            "scenario field `sea_state.hs_m` = 30",
+            "hull.stl",
+        ),
+        (
+            vec![s("decay-fit"), tmp("text.csv", b"name,shell\nroot,/bin/sh\n")],
+            "",
+            "error: decay record /",
+            "scenario field",
+        ),
+        (
+            vec![s("decay-fit"), s("-")],
+            "t,roll\n0,1\n1,1\n2,1\n",
+            "error: decay record on standard input: ",
+            "scenario field",
         ),
         (
             vec![s("hydrostatics"), s("-")],

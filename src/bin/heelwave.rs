@@ -533,9 +533,28 @@ mod cli {
                 print(&api::mathieu_with(&sc, p, read)?, csv)
             }
             Command::DecayFit { record } => {
-                let text =
-                    read_scenario_text(&Some(record), &heelwave::analysis::roll_decay::CSV_CAP)?;
-                print(&api::decay_fit(&text)?, false)
+                let text = read_scenario_text(
+                    &Some(record.clone()),
+                    &heelwave::analysis::roll_decay::CSV_CAP,
+                )?;
+                // The record is a file of the command line, not a scenario field: its
+                // errors are said of the file.
+                let fit = api::decay_fit(&text).map_err(|e| match e {
+                    Error::InvalidField {
+                        field,
+                        value,
+                        reason,
+                    } if field == "decay record" || field == "decay_csv" => {
+                        let name = if record == "-" {
+                            "on standard input".to_string()
+                        } else {
+                            heelwave::error::user_text(&record)
+                        };
+                        Error::Io(format!("decay record {name}: {value}: {reason}"))
+                    }
+                    other => other,
+                })?;
+                print(&fit, false)
             }
             Command::GzWave {
                 common: c,
