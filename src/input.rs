@@ -2,7 +2,8 @@
 //! they are read whole, so `/dev/zero` or a runaway export fails at once), text with a UTF-8
 //! byte-order mark stripped, and JSON structs that must be objects (serde would take a
 //! positional array for a struct: `{"particulars": [7.5]}` would silently become a
-//! displacement). The caps themselves live beside the formats they bound (`hull::stl`,
+//! displacement), and serde_json's messages that name nothing ("expected value") made
+//! plain ([`serde_json_words`]). The caps themselves live beside the formats they bound (`hull::stl`,
 //! `hull::gdf`, `hull::sections`, `hydrodynamics::wamit`, `analysis::roll_decay`).
 //! Depends on: `error`, serde.
 

@@ -4,6 +4,9 @@
 //! checked against the hull, the `hydrodynamics` text parsed once, the roll damping, the
 //! wave built once ([`regular_wave`]), the speed, the heeling moment (the weights it moves,
 //! lifts or crowds checked against the displacement and the hull), the solver options.
+//! What needs no hull (the `hydrodynamics` text, the sea state against breaking, the
+//! officer's inputs) is checked before the hull is read and meshed; a ship too light for any
+//! equilibrium is refused here, naming the field that set its displacement.
 //! Every command resolves its scenario here and nowhere else. A hull file already loaded
 //! (the page's registry) is lent to the resolves with [`with_loaded_hull`] instead of being
 //! read and parsed again.

@@ -338,8 +338,8 @@ fn gm_on_the_wave_with_both_pressures() {
 fn the_scenario_reader_refuses_lists_and_shows_short_clean_values() {
     for (json, needle) in [
         (r#"{"loading":[7.555]}"#, "not a list"),
-        (r#"{"wave":[0.6]}"#, "`wave` as an object"),
-        (r#"{"heeling":[0.5]}"#, "`heeling` as an object"),
+        (r#"{"wave":[0.6]}"#, "`wave` must be an object"),
+        (r#"{"heeling":[0.5]}"#, "`heeling` must be an object"),
         ("[]", "must be a JSON object"),
         ("[{}]", "must be a JSON object"),
     ] {
