@@ -255,7 +255,7 @@ fn time_domain_and_analysis_commands_print_the_interface_fields() {
     }
     let (code, _, err) = run(&["decay-fit", "-"], "t,roll\n0,1\n1,2\n");
     assert_ne!(code, 0);
-    assert!(err.contains("decay_csv"), "{err}");
+    assert!(err.contains("decay record on standard input: "), "{err}");
     let (code, _, err) = run(&["sweep", "-", "--crest", "0:2:0.1"], "{}");
     assert_ne!(code, 0);
     assert!(err.contains("crest.to"), "{err}");
