@@ -4,6 +4,9 @@
 //! checked against the hull, the `hydrodynamics` text parsed once, the roll damping, the
 //! wave built once ([`regular_wave`]), the speed, the heeling moment (the weights it moves,
 //! lifts or crowds checked against the displacement and the hull), the solver options.
+//! What needs no hull (the `hydrodynamics` text, the sea state against breaking, the
+//! officer's inputs) is checked before the hull is read and meshed; a ship too light for any
+//! equilibrium is refused here, naming the field that set its displacement.
 //! Every command resolves its scenario here and nowhere else. A hull file already loaded
 //! (the page's registry) is lent to the resolves with [`with_loaded_hull`] instead of being
 //! read and parsed again.
@@ -80,6 +83,15 @@ fn lent_hull(scenario: &Scenario) -> Option<Arc<Hull>> {
 /// the loading, and translate every other field into SI core types.
 pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
     scenario.validate()?;
+    // What needs no hull is checked before the hull is read and meshed: a sea past breaking
+    // or a bad `hydrodynamics` is refused at once, whatever the mesh costs.
+    let hydrodynamics = Hydrodynamics::parse(&scenario.hydrodynamics)?;
+    let sea = scenario
+        .sea_state
+        .as_ref()
+        .map(|s| s.resolve(scenario.water.gravity_m_s2))
+        .transpose()?;
+    let officer = officer_inputs(scenario)?;
     let hull = scenario.load_hull(read)?;
     let (ship, mut notes) = scenario.ship(hull)?;
     check_weights(scenario, &ship)?;
@@ -104,15 +116,11 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
         (None, None) => None,
     };
     Ok(Inputs {
-        hydrodynamics: Hydrodynamics::parse(&scenario.hydrodynamics)?,
+        hydrodynamics,
         radiation: scenario.radiation,
         roll_damping: scenario.damping_of(&ship.hull),
         wave: scenario.wave.as_ref().map(|w| regular_wave(w, g)),
-        sea: scenario
-            .sea_state
-            .as_ref()
-            .map(|s| s.resolve(g))
-            .transpose()?,
+        sea,
         speed: scenario.speed_m_s,
         moment: Moment {
             lever,
@@ -122,7 +130,7 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<Inputs> {
             phase_at_g: h.phase_at_g_deg.map(f64::to_radians),
             cause,
         },
-        officer: officer_inputs(scenario)?,
+        officer,
         free_surface_rise_m: scenario.loading.free_surface_moment_t_m * 1000.0 / ship.mass,
         duration: scenario.duration_s,
         initial_heel: scenario.initial_heel_deg.to_radians(),
@@ -510,7 +518,60 @@ impl Scenario {
         });
         let (rho, g) = (self.water.density_kg_m3, self.water.gravity_m_s2);
         let kg = self.kg_with_free_surface(&hull, kg, mass, &mut notes)?;
-        Ok((Ship::new(hull, mass, kg, lcg, kxx, kyy, rho, g), notes))
+        let ship = Ship::new(hull, mass, kg, lcg, kxx, kyy, rho, g);
+        self.floats_at_all(&ship)?;
+        Ok((ship, notes))
+    }
+
+    /// A ship so light that it floats on a film of water (under a hundredth of its hull's
+    /// volume) may have no equilibrium the mesh resolves: found here, at once (a few
+    /// milliseconds, only for such a ship), and said of the field the user gave (a draught
+    /// is named as the draught, not as the displacement derived from it), before any
+    /// command's work.
+    fn floats_at_all(&self, ship: &Ship) -> Result<()> {
+        let fraction = ship.volume_needed() / ship.hull.mesh.volume_and_centroid().0;
+        if fraction >= 10.0 * crate::hydrostatics::LIGHTEST_FRACTION {
+            return Ok(());
+        }
+        match crate::hydrostatics::equilibrium(ship, 0.0) {
+            Err(Error::NoConvergence(_)) => {
+                let (field, given) = self.mass_field(&ship.hull);
+                let derived = if field == "loading.displacement_t" {
+                    String::new()
+                } else {
+                    format!(
+                        "gives a displacement of {} t, which ",
+                        crate::error::shown_number(ship.mass / 1000.0)
+                    )
+                };
+                Err(Error::field(
+                    field,
+                    given,
+                    format!(
+                        "{derived}is too light for {} to float on its mesh: {} % of its volume, a film of water in which no equilibrium is found; give a larger displacement (t) or draught (m)",
+                        crate::error::user_text(&ship.hull.name),
+                        crate::error::shown_number(100.0 * fraction)
+                    ),
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The field that set the displacement, as the user gave it (or the hull file's, or the
+    /// assumed draught), with its value in its own units, for the messages.
+    fn mass_field(&self, hull: &Hull) -> (&'static str, String) {
+        match (self.loading.displacement_t, self.loading.draft_m) {
+            (Some(d), _) => ("loading.displacement_t", format!("{d}")),
+            (None, Some(t)) => ("loading.draft_m", format!("{t}")),
+            (None, None) => match hull.particulars.displacement_t {
+                Some(d) => ("the hull file's particulars.displacement_t", format!("{d}")),
+                None => (
+                    "the assumed draught (40 % of the hull's height)",
+                    format!("{:.3}", 0.4 * hull.height_m()),
+                ),
+            },
+        }
     }
 
     /// KG (m) raised by the free-surface moment FSM/Δ (`loading.free_surface_moment_t_m`),

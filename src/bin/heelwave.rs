@@ -494,9 +494,28 @@ mod cli {
         }
         let done = match cli.command {
             Some(Other::DecayFit { record }) => {
-                let text =
-                    read_scenario_text(&Some(record), &heelwave::analysis::roll_decay::CSV_CAP)?;
-                print(&api::decay_fit(&text)?, false)
+                let text = read_scenario_text(
+                    &Some(record.clone()),
+                    &heelwave::analysis::roll_decay::CSV_CAP,
+                )?;
+                // The record is a file of the command line, not a scenario field: its
+                // errors are said of the file.
+                let fit = api::decay_fit(&text).map_err(|e| match e {
+                    Error::InvalidField {
+                        field,
+                        value,
+                        reason,
+                    } if field == "decay record" || field == "decay_csv" => {
+                        let name = if record == "-" {
+                            "on standard input".to_string()
+                        } else {
+                            heelwave::error::user_text(&record)
+                        };
+                        Error::Io(format!("decay record {name}: {value}: {reason}"))
+                    }
+                    other => other,
+                })?;
+                print(&fit, false)
             }
             Some(Other::Batch {
                 input,
@@ -625,8 +644,17 @@ mod cli {
         }
     }
 
-    /// The command line: the scenario commands of the table, then the others.
+    /// The command line: the scenario commands of the table, then the others, with negative
+    /// numbers taken as values (so that `--record -5` is refused by the option's own check,
+    /// in its words, not as an unknown option `-5`).
     fn command_line() -> clap::Command {
+        let negative = |a: clap::Arg| {
+            if a.get_action().takes_values() {
+                a.allow_negative_numbers(true)
+            } else {
+                a
+            }
+        };
         let mut cmd = Cli::command();
         let others: Vec<String> = cmd
             .get_subcommands()
@@ -639,12 +667,87 @@ mod cli {
         for (i, entry) in commands::TABLE.iter().enumerate() {
             cmd = cmd.subcommand(scenario_subcommand(entry).display_order(i));
         }
-        cmd
+        cmd.mut_args(negative)
+            .mut_subcommands(move |c| c.mut_args(negative))
+    }
+
+    /// Whole-number options and what they may be (the rest that take numbers are decimal
+    /// numbers).
+    const WHOLE_OPTIONS: [(&str, &str); 3] = [
+        ("onsets", "a whole number of onsets, 1 or more"),
+        ("seeds", "a whole number of seeds, 1 or more"),
+        (
+            "threads",
+            "a whole number of threads, 0 (every core) or more",
+        ),
+    ];
+
+    /// A command line clap refuses, said in one line in the user's words: an option's value
+    /// that is not a number names the option, the value and what it may be (never Rust's
+    /// `invalid digit found in string`); anything else is clap's first line, with where to
+    /// look. Help and version are printed as clap prints them.
+    fn command_line_error(e: clap::Error) -> ExitCode {
+        use clap::error::{ContextKind, ContextValue, ErrorKind};
+        if matches!(
+            e.kind(),
+            ErrorKind::DisplayHelp
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+        ) {
+            e.exit();
+        }
+        let context = |k: ContextKind| match e.get(k) {
+            Some(ContextValue::String(s)) => Some(s.clone()),
+            _ => None,
+        };
+        let line = match (
+            e.kind(),
+            context(ContextKind::InvalidArg),
+            context(ContextKind::InvalidValue),
+        ) {
+            (ErrorKind::ValueValidation | ErrorKind::InvalidValue, Some(arg), Some(value)) => {
+                let option = arg.split_whitespace().next().unwrap_or(&arg).to_string();
+                let id = option.trim_start_matches('-').replace('-', "_");
+                // The table's flags carry their own words (the unit, an example): kept.
+                let own = std::error::Error::source(&e)
+                    .map(|s| s.to_string())
+                    .filter(|s| s.starts_with("must be"));
+                let reason = match (WHOLE_OPTIONS.iter().find(|(o, _)| *o == id), own) {
+                    (Some((_, words)), _) => {
+                        format!("must be {words}, in digits (no sign, fraction or exponent)")
+                    }
+                    (None, Some(own)) => own,
+                    (None, None) => "must be a number (decimal, e.g. 600 or 1.5e2)".to_string(),
+                };
+                Error::option(
+                    &option,
+                    format!("\"{}\"", heelwave::error::user_text(&value)),
+                    reason,
+                )
+                .to_string()
+            }
+            _ => {
+                let text = e.to_string();
+                let first = text.lines().next().unwrap_or("").trim();
+                format!(
+                    "{} (heelwave --help lists the commands, heelwave COMMAND --help their options)",
+                    heelwave::error::user_text(first.strip_prefix("error: ").unwrap_or(first))
+                )
+            }
+        };
+        eprintln!("heelwave: error: {line}");
+        ExitCode::from(e.exit_code().clamp(1, 255) as u8)
     }
 
     pub fn main() -> ExitCode {
-        let m = command_line().get_matches();
-        let cli = Cli::from_arg_matches(&m).unwrap_or_else(|e| e.exit());
+        let m = match command_line().try_get_matches() {
+            Ok(m) => m,
+            Err(e) => return command_line_error(e),
+        };
+        let cli = match Cli::from_arg_matches(&m) {
+            Ok(cli) => cli,
+            Err(e) => return command_line_error(e),
+        };
         match run(cli, &m) {
             Ok(code) => code,
             Err(e) => {
