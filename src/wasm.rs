@@ -386,6 +386,9 @@ pub fn command_seas() -> Result<JsValue, JsValue> {
 /// `commands()`: the command table as data (`commands::TABLE`): `[{name, summary, options:
 /// [{key, flag, kind, unit, description}], defaults, seas: {command, still_water,
 /// regular_wave, sea_state}}]`, the commands the generic [`run`] takes, for the page's lists.
+// Whole module only: the table holds every command, and its run functions would link every
+// command into the page's first module (2.11 MB against 1.51 MB after wasm-opt).
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn commands() -> Result<JsValue, JsValue> {
     to_js(&crate::commands::table_data())
@@ -395,6 +398,9 @@ pub fn commands() -> Result<JsValue, JsValue> {
 /// options object (`undefined`/`null`: the defaults), the result as the batch line's `result`
 /// and the command line's JSON; errors as the batch's (options named `options (KEY)`). The
 /// named functions (`gz`, `simulate`, …) stay, the same commands.
+// Whole module only: the table holds every command, and its run functions would link every
+// command into the page's first module (2.11 MB against 1.51 MB after wasm-opt).
+#[cfg(feature = "extras")]
 #[wasm_bindgen]
 pub fn run(command: &str, scenario: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
     let s = scenario_from(scenario)?;
