@@ -5,7 +5,9 @@
 //! shapes the output (`outputs`); the computing happens in `simulation` and `analysis`.
 //! Depends on: `scenario`, `requests`, `resolve`, `inputs`, `outputs`, `simulation`, `analysis`, `hydro_source`,
 //! `hydrodynamics`, `hydrostatics`, `hull`, `ship`, `waves`, `pressure` (the benchmark
-//! case), `setup` (the `*_in` variants take a campaign's shared set-up), `error`.
+//! case), `setup` (the `*_in` variants take a campaign's shared set-up), `budget` (each
+//! command's price, [`price`], checked before it computes), `commands` ([`estimate`] prices
+//! through the command table), `error`.
 
 pub use crate::analysis::crest_sweep::ProgressFn;
 pub use crate::analysis::rao_time_domain::TimeDomainRao;
@@ -41,7 +43,7 @@ pub fn resolve(scenario: &Scenario, read: HullReader) -> Result<(Ship, Vec<Strin
 /// `heelwave hydrostatics`.
 pub fn hydrostatics(scenario: &Scenario, read: HullReader) -> Result<HydrostaticsOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
-    crate::budget::estimate("hydrostatics", &inputs, Work::Statics)?.check()?;
+    price::hydrostatics(&inputs)?.check()?;
     let Inputs { ship, notes, .. } = inputs;
     let (_, table) = hydrostatics::hydrostatics(&ship)?;
     Ok(HydrostaticsOut {
@@ -58,14 +60,7 @@ pub fn hydrostatics(scenario: &Scenario, read: HullReader) -> Result<Hydrostatic
 pub fn gz(scenario: &Scenario, request: &GzRequest, read: HullReader) -> Result<GzCurve> {
     request.check(GZ_LIMITS)?;
     let inputs = crate::resolve::resolve(scenario, read)?;
-    crate::budget::estimate(
-        "gz",
-        &inputs,
-        Work::Gz {
-            points: heel_points(request),
-        },
-    )?
-    .check()?;
+    price::gz(&inputs, request)?.check()?;
     hydrostatics::gz_curve(
         &inputs.ship,
         &GzOptions {
@@ -78,6 +73,106 @@ pub fn gz(scenario: &Scenario, request: &GzRequest, read: HullReader) -> Result<
 /// Heels of a GZ request's grid.
 fn heel_points(r: &GzRequest) -> usize {
     (r.heel_max_deg / r.heel_step_deg).round() as usize + 1
+}
+
+/// The inputs of `roll-stats`: no moment, the lever zero whatever the scenario says.
+pub(crate) fn without_moment(inputs: &Inputs) -> Inputs {
+    let mut quiet = inputs.clone();
+    quiet.moment.lever = Some(crate::hydrostatics::LeverSpec::Lever(0.0));
+    quiet
+}
+
+/// What each command costs on its resolved inputs with its parsed options (`budget`): the
+/// one price its run checks before computing and the command table's `estimate` reports
+/// (`commands::Command::estimate`, the page's `estimateCost`), so the two cannot differ.
+pub mod price {
+    use super::{heel_points, probability_work, Hydrodynamics, Inputs};
+    use crate::budget::{estimate, Estimate, Work};
+    use crate::requests::{GmWaveRequest, GzRequest, ProbabilityRequest, RollStatsRequest};
+    use crate::Result;
+
+    /// `hydrostatics`.
+    pub fn hydrostatics(inputs: &Inputs) -> Result<Estimate> {
+        estimate("hydrostatics", inputs, Work::Statics)
+    }
+
+    /// `gz` over the request's heels.
+    pub fn gz(inputs: &Inputs, request: &GzRequest) -> Result<Estimate> {
+        let points = heel_points(request);
+        estimate("gz", inputs, Work::Gz { points })
+    }
+
+    /// `gz-wave` over the request's heels.
+    pub fn gz_wave(inputs: &Inputs, request: &GzRequest) -> Result<Estimate> {
+        let points = heel_points(request);
+        estimate("gz-wave", inputs, Work::GzWave { points })
+    }
+
+    /// `heeling`.
+    pub fn heeling(inputs: &Inputs) -> Result<Estimate> {
+        estimate("heeling", inputs, Work::Heeling)
+    }
+
+    /// `criteria`, with the weather criterion's time-domain runs if asked.
+    pub fn criteria(inputs: &Inputs, time_domain: bool) -> Result<Estimate> {
+        estimate("criteria", inputs, Work::Criteria { time_domain })
+    }
+
+    /// One simulation, for `command` (`simulate`, and `spectrum` that runs one).
+    pub fn simulate(command: &str, inputs: &Inputs) -> Result<Estimate> {
+        estimate(command, inputs, Work::Simulate)
+    }
+
+    /// `sweep` (and `sweep-positions`) at `positions` crest positions.
+    pub fn sweep(inputs: &Inputs, positions: usize, full: bool) -> Result<Estimate> {
+        estimate("sweep", inputs, Work::Sweep { positions, full })
+    }
+
+    /// `gm-wave` at `positions` crest positions.
+    pub fn gm_wave(inputs: &Inputs, positions: usize) -> Result<Estimate> {
+        estimate("gm-wave", inputs, Work::GmWave { positions })
+    }
+
+    /// `mathieu`: the GM in the wave at the default sweep's crest positions.
+    pub fn mathieu(inputs: &Inputs) -> Result<Estimate> {
+        let positions = GmWaveRequest::default().positions()?.len();
+        estimate("mathieu", inputs, Work::GmWave { positions })
+    }
+
+    /// `coefficients` at `omegas`, strip theory's solves when the scenario's source is strip.
+    pub fn coefficients(inputs: &Inputs, omegas: &[f64]) -> Result<Estimate> {
+        let strip = inputs.hydrodynamics == Hydrodynamics::Strip;
+        let work = Work::Frequencies {
+            omegas,
+            strip,
+            time_domain: false,
+        };
+        estimate("coefficients", inputs, work)
+    }
+
+    /// `rao` at `omegas` (strip theory), with the time-domain simulations if asked.
+    pub fn rao(inputs: &Inputs, omegas: &[f64], time_domain: bool) -> Result<Estimate> {
+        let work = Work::Frequencies {
+            omegas,
+            strip: true,
+            time_domain,
+        };
+        estimate("rao", inputs, work)
+    }
+
+    /// `probability`: its share of the onsets on every realisation.
+    pub fn probability(inputs: &Inputs, request: &ProbabilityRequest) -> Result<Estimate> {
+        estimate("probability", inputs, probability_work(request))
+    }
+
+    /// `roll-stats` on inputs without the moment ([`super::roll_stats`]'s).
+    pub fn roll_stats(quiet: &Inputs, request: &RollStatsRequest) -> Result<Estimate> {
+        let work = Work::RollStats {
+            seeds: request.seeds,
+            record_s: request.record_s,
+        };
+        estimate("roll-stats", quiet, work)
+    }
 }
 
 /// `heelwave heeling`: the lever (given, or sized for the target dynamic angle) with its
@@ -93,7 +188,7 @@ pub fn heeling_in(
     shared: Option<&SharedSetup>,
 ) -> Result<HeelingOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
-    crate::budget::estimate("heeling", &inputs, Work::Heeling)?.check()?;
+    price::heeling(&inputs)?.check()?;
     let st = match shared {
         Some(shared) => shared.keyed().stability(&inputs.ship)?,
         None => hydrostatics::stability(&inputs.ship)?,
@@ -161,7 +256,7 @@ pub fn heeling_in(
 /// criterion's scenario run in still water and in the scenario's wave.
 pub fn criteria(scenario: &Scenario, time_domain: bool, read: HullReader) -> Result<CriteriaOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
-    crate::budget::estimate("criteria", &inputs, Work::Criteria { time_domain })?.check()?;
+    price::criteria(&inputs, time_domain)?.check()?;
     let fluid = &inputs.ship;
     // The report shows KG as loaded and its free-surface correction: evaluate from the
     // solid KG with the moment.
@@ -313,7 +408,7 @@ pub fn simulate_in(
     shared: Option<&SharedSetup>,
 ) -> Result<SimulationOut> {
     let inputs = crate::resolve::resolve(scenario, read)?;
-    crate::budget::estimate("simulate", &inputs, Work::Simulate)?.check()?;
+    price::simulate("simulate", &inputs)?.check()?;
     let case = case_of(&inputs, shared)?;
     let crest_position = scenario.heeling.crest_position;
     let run = simulation::run(&case)?;
@@ -450,11 +545,7 @@ pub fn sweep_at_in(
     }
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::command_seas::check("sweep", "sweep", &inputs)?;
-    let work = Work::Sweep {
-        positions: positions.len(),
-        full,
-    };
-    crate::budget::estimate("sweep", &inputs, work)?.check()?;
+    price::sweep(&inputs, positions.len(), full)?.check()?;
     let case = case_of(&inputs, shared)?;
     let settled = simulation::settle(&case)?;
     sweep_positions(&case, &settled, positions, full, progress)
@@ -507,10 +598,7 @@ pub fn gm_wave_with(
 ) -> Result<gm_wave::GmInWave> {
     let positions = request.positions()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
-    let work = Work::GmWave {
-        positions: positions.len(),
-    };
-    crate::budget::estimate("gm-wave", &inputs, work)?.check()?;
+    price::gm_wave(&inputs, positions.len())?.check()?;
     let wave = inputs.require_wave("gm-wave", "gm-wave")?;
     gm_wave::gm_in_wave_with(&inputs.ship, wave, &positions, pressure)
 }
@@ -525,12 +613,7 @@ pub fn coefficients(
 ) -> Result<CoefficientsOut> {
     let omegas = range.values()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
-    let work = Work::Frequencies {
-        omegas: &omegas,
-        strip: inputs.hydrodynamics == Hydrodynamics::Strip,
-        time_domain: false,
-    };
-    crate::budget::estimate("coefficients", &inputs, work)?.check()?;
+    price::coefficients(&inputs, &omegas)?.check()?;
     let Some(source) = Source::new(&inputs.ship, &inputs.hydrodynamics)? else {
         return Err(Error::field(
             "hydrodynamics",
@@ -565,12 +648,7 @@ pub fn rao(
             "the linear RAOs need `strip` (WAMIT results: use the coefficients command)",
         ));
     }
-    let work = Work::Frequencies {
-        omegas: &omegas,
-        strip: true,
-        time_domain,
-    };
-    crate::budget::estimate("rao", &inputs, work)?.check()?;
+    price::rao(&inputs, &omegas, time_domain)?.check()?;
     let model = StripModel::new(&inputs.ship)?;
     let raos = crate::hydrodynamics::rao(
         &inputs.ship,
@@ -658,10 +736,7 @@ pub fn mathieu_with(
     let wave = inputs.require_wave("mathieu", "the Mathieu chart")?;
     let ship = &inputs.ship;
     let positions = GmWaveRequest::default().positions()?;
-    let work = Work::GmWave {
-        positions: positions.len(),
-    };
-    crate::budget::estimate("mathieu", &inputs, work)?.check()?;
+    price::mathieu(&inputs)?.check()?;
     let gm = gm_wave::gm_in_wave_with(ship, wave, &positions, pressure)?;
     let we = wave.encounter_frequency(inputs.speed);
     let (gm_m, gm_a) = (
@@ -748,10 +823,7 @@ pub fn gz_wave_with(
 ) -> Result<gm_wave::GzInWave> {
     request.check(GZ_WAVE_LIMITS)?;
     let inputs = crate::resolve::resolve(scenario, read)?;
-    let work = Work::GzWave {
-        points: heel_points(request),
-    };
-    crate::budget::estimate("gz-wave", &inputs, work)?.check()?;
+    price::gz_wave(&inputs, request)?.check()?;
     gm_wave::gz_in_wave_with(
         &inputs.ship,
         inputs.require_wave("gz-wave", "gz-wave")?,
@@ -764,132 +836,57 @@ pub fn gz_wave_with(
     )
 }
 
-/// What a command would cost on a scenario with its options (the same JSON object the
-/// command takes: `{from, to, step, full}` for `sweep`, a `positions` array for
-/// `sweep-positions` as `{positions: [...], full}`, `{from, to, step}` for `gm-wave`,
-/// `coefficients` and `rao` (with `time_domain`), `{heel_max_deg, heel_step_deg}` for `gz`
-/// and `gz-wave`; none for the others), without computing it: what the page asks before it
-/// runs a linked case. `within_limit` false means the command would refuse it.
+/// What a command would cost on a scenario with its options, without computing it: what the
+/// page asks before it runs a linked case (`estimateCost`). `command` is a command of the
+/// table (`commands::TABLE`) with the options object its run takes (`null` or `{}`: its
+/// defaults), priced by its entry from the options as its run reads them (the same
+/// refusals), or `sweep-positions` with `{positions: [...], full}` (the page's workers'
+/// `sweepPositions`). `within_limit` false means the command would refuse it.
 pub fn estimate(
     command: &str,
     scenario: &Scenario,
     options: &serde_json::Value,
     read: HullReader,
 ) -> Result<Estimate> {
-    fn opts<T: serde::de::DeserializeOwned + Default>(
-        v: &serde_json::Value,
-        what: &str,
-    ) -> Result<T> {
-        if v.is_null() {
-            return Ok(T::default());
-        }
-        serde_json::from_value(v.clone())
-            .map_err(|e| Error::option(what, "…", crate::error::quoted_user_text(&e.to_string())))
+    let empty = serde_json::Value::Object(Default::default());
+    let options = if options.is_null() { &empty } else { options };
+    if !options.is_object() {
+        return Err(Error::option("options", options, "must be a JSON object"));
     }
-    #[derive(serde::Deserialize, Default)]
-    #[serde(deny_unknown_fields, default)]
-    struct Positions {
-        positions: Vec<f64>,
-        full: bool,
+    if command == SWEEP_POSITIONS {
+        #[derive(serde::Deserialize, Default)]
+        #[serde(deny_unknown_fields, default)]
+        struct Positions {
+            positions: Vec<f64>,
+            full: bool,
+        }
+        let r: Positions = serde_json::from_value(options.clone()).map_err(|e| {
+            Error::option(
+                "sweep-positions options",
+                "…",
+                crate::error::quoted_user_text(&e.to_string()),
+            )
+        })?;
+        let inputs = crate::resolve::resolve(scenario, read)?;
+        return price::sweep(&inputs, r.positions.len(), r.full);
     }
-    #[derive(serde::Deserialize, Default)]
-    #[serde(deny_unknown_fields, default)]
-    struct Omegas {
-        #[serde(flatten)]
-        range: OmegaRange,
-        time_domain: bool,
+    let context = crate::commands::Context { read, shared: None };
+    match crate::commands::find(command) {
+        Some(c) => (c.estimate)(scenario, options, &context),
+        None => Err(Error::option(
+            "command",
+            format!("\"{}\"", crate::error::user_text(command)),
+            format!(
+                "must be one of {}, {SWEEP_POSITIONS}",
+                crate::commands::NAMES.join(", ")
+            ),
+        )),
     }
-    let inputs = crate::resolve::resolve(scenario, read)?;
-    let strip = inputs.hydrodynamics == Hydrodynamics::Strip;
-    let omegas;
-    let work = match command {
-        "hydrostatics" => Work::Statics,
-        "heeling" => Work::Heeling,
-        "criteria" => Work::Criteria {
-            time_domain: options
-                .get("time_domain")
-                .and_then(serde_json::Value::as_bool)
-                .unwrap_or(false),
-        },
-        "gz" => {
-            let r: GzRequest = opts(options, "gz options")?;
-            r.check(GZ_LIMITS)?;
-            Work::Gz {
-                points: heel_points(&r),
-            }
-        }
-        "gz-wave" => {
-            let r = if options.is_null() {
-                GzRequest::IN_WAVE
-            } else {
-                opts(options, "gz-wave options")?
-            };
-            r.check(GZ_WAVE_LIMITS)?;
-            Work::GzWave {
-                points: heel_points(&r),
-            }
-        }
-        "simulate" | "spectrum" => Work::Simulate,
-        "sweep" => {
-            let r: SweepRequest = opts(options, "sweep options")?;
-            Work::Sweep {
-                positions: r.positions()?.len(),
-                full: r.full,
-            }
-        }
-        "sweep-positions" => {
-            let r: Positions = opts(options, "sweep-positions options")?;
-            Work::Sweep {
-                positions: r.positions.len(),
-                full: r.full,
-            }
-        }
-        "gm-wave" | "mathieu" => {
-            let r: GmWaveRequest = if command == "mathieu" {
-                GmWaveRequest::default()
-            } else {
-                opts(options, "gm-wave options")?
-            };
-            Work::GmWave {
-                positions: r.positions()?.len(),
-            }
-        }
-        "probability" => {
-            let r: crate::requests::ProbabilityRequest = opts(options, "probability options")?;
-            r.check()?;
-            probability_work(&r)
-        }
-        "roll-stats" => {
-            let r: crate::requests::RollStatsRequest = opts(options, "roll-stats options")?;
-            r.check()?;
-            Work::RollStats {
-                seeds: r.seeds,
-                record_s: r.record_s,
-            }
-        }
-        "coefficients" | "rao" => {
-            let r: Omegas = if options.is_null() {
-                Omegas::default()
-            } else {
-                opts(options, "frequency options")?
-            };
-            omegas = r.range.values()?;
-            Work::Frequencies {
-                omegas: &omegas,
-                strip: strip || command == "rao",
-                time_domain: command == "rao" && r.time_domain,
-            }
-        }
-        other => {
-            return Err(Error::option(
-                "command",
-                format!("\"{}\"", crate::error::user_text(other)),
-                "must be one of hydrostatics, gz, heeling, criteria, simulate, spectrum, sweep, sweep-positions, probability, roll-stats, gm-wave, gz-wave, coefficients, rao, mathieu",
-            ))
-        }
-    };
-    crate::budget::estimate(command, &inputs, work)
 }
+
+/// The page's workers' sweep at explicit crest positions (`sweepPositions`), which
+/// [`estimate`] prices beside the table's commands.
+pub const SWEEP_POSITIONS: &str = "sweep-positions";
 
 /// The wave-integral benchmark case of `BENCHMARKS.md`, shared by the criterion bench and the
 /// WebAssembly timing script so both time the same thing: DTMB 5415 at the paper's loading on
@@ -945,7 +942,7 @@ pub fn probability(
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::command_seas::check("probability", "probability", &inputs)?;
-    crate::budget::estimate("probability", &inputs, probability_work(request))?.check()?;
+    price::probability(&inputs, request)?.check()?;
     let case = case_of(&inputs, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
     let extra: Vec<f64> = request
@@ -1159,14 +1156,8 @@ pub fn roll_stats(
     request.check()?;
     let inputs = crate::resolve::resolve(scenario, read)?;
     crate::command_seas::check("roll-stats", "roll-stats", &inputs)?;
-    // No moment: the lever is zero whatever the scenario says.
-    let mut quiet = inputs.clone();
-    quiet.moment.lever = Some(crate::hydrostatics::LeverSpec::Lever(0.0));
-    let work = Work::RollStats {
-        seeds: request.seeds,
-        record_s: request.record_s,
-    };
-    crate::budget::estimate("roll-stats", &quiet, work)?.check()?;
+    let quiet = without_moment(&inputs);
+    price::roll_stats(&quiet, request)?.check()?;
     let case = case_of(&quiet, None)?;
     let seeds = dp::seeds(&case, request.seeds)?;
     let r = dp::roll_stats(&case, &quiet, &seeds, request.record_s, &mut |d, t| {

@@ -246,3 +246,201 @@ fn commands_are_refused_before_any_work_starts() {
     heelwave::budget::set_limit_s(heelwave::budget::DEFAULT_LIMIT_S).unwrap();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A value other than the default for each option of the command table, by command and key
+/// (valid, and keeping the run heavier than its equilibrium alone); `None` for an option the
+/// test does not know, which fails it: a new option needs its case here.
+fn other_value(command: &str, key: &str) -> Option<Value> {
+    Some(match (command, key) {
+        (_, "heel_max_deg") => json!(45.0),
+        (_, "heel_step_deg") => json!(3.0),
+        ("sweep" | "gm-wave", "from") => json!(0.2),
+        ("sweep" | "gm-wave", "to") => json!(0.7),
+        ("sweep" | "gm-wave", "step") => json!(0.1),
+        ("coefficients" | "rao", "from") => json!(0.5),
+        ("coefficients" | "rao", "to") => json!(2.0),
+        ("coefficients" | "rao", "step") => json!(0.25),
+        (_, "full") => json!(false),
+        (_, "time_domain" | "loads") => json!(true),
+        (_, "pressure") => json!("stretched"),
+        (_, "onsets") => json!(20),
+        (_, "seeds") => json!(3),
+        (_, "record_s") => json!(300.0),
+        (_, "thresholds_deg") => json!([25.0]),
+        (_, "downflooding_deg") => json!(35.0),
+        (_, "confidence") => json!(0.9),
+        (_, "part") => json!({"index": 1, "count": 2}),
+        _ => return None,
+    })
+}
+
+/// Bad values of an option, by its kind (and the ones a range refuses).
+fn bad_values(command: &str, key: &str, kind: heelwave::commands::OptionKind) -> Vec<Value> {
+    use heelwave::commands::OptionKind::*;
+    let mut v = match kind {
+        Number | Integer => vec![json!("x"), json!(-1.0)],
+        Boolean => vec![json!(1)],
+        Numbers => vec![json!("x"), json!([-5.0])],
+        Text => vec![json!(3), json!("wet")],
+    };
+    if key == "step" || key == "heel_step_deg" {
+        v.push(json!(0.0));
+    }
+    if command == "probability" && key == "part" {
+        v.push(json!({"index": 2, "count": 2}));
+    }
+    v
+}
+
+/// The scenario a command runs in: a sea state for the statistics, else a regular wave.
+fn scenario_for(command: &str) -> Scenario {
+    if ["probability", "roll-stats"].contains(&command) {
+        sc(&json!({"sea_state": {}}))
+    } else {
+        sc(&json!({"wave": {"omega_rad_s": 0.6283, "steepness": 0.02}}))
+    }
+}
+
+/// What a run and an estimate say of the same options: the run's error (an option's, or its
+/// budget's refusal, which names the estimate it checked), or `None` if it ran; the estimate's
+/// error, or its own refusal's message, or `None` if within the limit.
+fn run_and_estimate(
+    command: &str,
+    s: &Scenario,
+    options: &Value,
+) -> (Option<String>, Option<String>) {
+    let ran = heelwave::commands::run(command, s, options, &heelwave::commands::Context::default());
+    let priced = api::estimate(command, s, options, None).and_then(|e| e.check());
+    (
+        ran.err().map(|e| e.to_string()),
+        priced.err().map(|e| e.to_string()),
+    )
+}
+
+/// Issue 25: every command of the table prices itself from the options its run reads. Under
+/// a limit just above each scenario's equilibrium (so every run is refused by its budget
+/// before it computes, and the refusal names the estimate it checked), the run and
+/// `api::estimate` give the same message for the defaults (`{}`, `null`, spelt out), for
+/// each option set to another value and for each bad value of it: the same refusals, the
+/// same price. A command or an option without a case here fails.
+#[test]
+fn every_table_command_prices_the_options_its_run_reads() {
+    let _lock = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    struct Restore;
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            heelwave::budget::set_limit_s(heelwave::budget::DEFAULT_LIMIT_S).unwrap();
+        }
+    }
+    let _restore = Restore;
+    let mut checked = 0;
+    for c in heelwave::commands::TABLE {
+        let s = scenario_for(c.name);
+        heelwave::budget::set_limit_s(heelwave::budget::DEFAULT_LIMIT_S).unwrap();
+        let floor = api::estimate("hydrostatics", &s, &json!({}), None).unwrap();
+        heelwave::budget::set_limit_s(floor.seconds * 1.001).unwrap();
+        let defaults = (c.defaults)();
+        let (ran, priced) = run_and_estimate(c.name, &s, &json!({}));
+        if c.name == "hydrostatics" {
+            assert_eq!(
+                (&ran, &priced),
+                (&None, &None),
+                "hydrostatics runs at its own price"
+            );
+        } else {
+            let m = ran.clone().unwrap_or_default();
+            assert!(
+                m.starts_with(&format!(
+                    "too much work: {}",
+                    if c.name == "spectrum" {
+                        "simulate"
+                    } else {
+                        c.name
+                    }
+                )),
+                "{}: {m}",
+                c.name
+            );
+        }
+        let spelt = |o: &Value| {
+            let e = api::estimate(c.name, &s, o, None).unwrap();
+            serde_json::to_value(&e).unwrap()
+        };
+        let default_price = spelt(&json!({}));
+        assert_eq!(spelt(&Value::Null), default_price, "{}: null", c.name);
+        assert_eq!(spelt(&defaults), default_price, "{}: {defaults}", c.name);
+        let same = |ran: &Option<String>, priced: &Option<String>, what: &str| {
+            // `spectrum` runs a `simulate`, whose refusal names it.
+            let priced = priced
+                .as_ref()
+                .map(|p| p.replacen("work: spectrum", "work: simulate", 1));
+            assert_eq!(ran, &priced, "{} {what}", c.name);
+        };
+        same(&ran, &priced, "{}");
+        for o in c.options {
+            let v = other_value(c.name, o.key)
+                .unwrap_or_else(|| panic!("{}: no other value of {} in this test", c.name, o.key));
+            let given = json!({ o.key: v });
+            let (ran, priced) = run_and_estimate(c.name, &s, &given);
+            same(&ran, &priced, &given.to_string());
+            assert!(
+                ran.as_deref()
+                    .is_some_and(|m| m.starts_with("too much work")),
+                "{} {given}: {ran:?}",
+                c.name
+            );
+            checked += 1;
+            for bad in bad_values(c.name, o.key, o.kind) {
+                let given = json!({ o.key: bad });
+                let (ran, priced) = run_and_estimate(c.name, &s, &given);
+                same(&ran, &priced, &given.to_string());
+                checked += 1;
+            }
+        }
+        let unknown = json!({"bogus": 1});
+        let (ran, priced) = run_and_estimate(c.name, &s, &unknown);
+        assert!(
+            ran.as_deref().is_some_and(|m| m.contains("bogus")),
+            "{}: {ran:?}",
+            c.name
+        );
+        same(&ran, &priced, "{bogus: 1}");
+    }
+    assert!(checked > 60, "{checked}");
+}
+
+/// The options the earlier estimate read wrongly: gz-wave's `{}` is its own range (60° by
+/// 5°), not the still-water curve's (90° by 2°), and gm-wave takes its `pressure`.
+#[test]
+fn gz_wave_and_gm_wave_are_priced_as_they_run() {
+    let _lock = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let s = scenario_for("gz-wave");
+    let price = |command: &str, o: Value| {
+        serde_json::to_value(api::estimate(command, &s, &o, None).unwrap()).unwrap()
+    };
+    let own = price("gz-wave", json!({"heel_max_deg": 60, "heel_step_deg": 5}));
+    assert_eq!(price("gz-wave", json!({})), own);
+    assert_eq!(price("gz-wave", Value::Null), own);
+    let still = price("gz-wave", json!({"heel_max_deg": 90, "heel_step_deg": 2}));
+    let integrals = |v: &Value| v["pressure_integrals"].as_f64().unwrap();
+    // 13 heels against 46: more integrals.
+    assert!(integrals(&still) > integrals(&own) * 2.0, "{own} {still}");
+    let stretched = price("gm-wave", json!({"pressure": "stretched"}));
+    assert_eq!(stretched, price("gm-wave", json!({})));
+    let m = api::estimate("gm-wave", &s, &json!({"pressure": "wet"}), None)
+        .unwrap_err()
+        .to_string();
+    assert!(m.contains("options (pressure)"), "{m}");
+    let m = api::estimate("launch", &s, &json!({}), None)
+        .unwrap_err()
+        .to_string();
+    for name in heelwave::commands::NAMES {
+        assert!(m.contains(name), "{m}");
+    }
+    assert!(m.contains("sweep-positions"), "{m}");
+    let p = price(
+        "sweep-positions",
+        json!({"positions": [0.1, 0.2, 0.3], "full": false}),
+    );
+    assert_eq!(p["runs"], json!(3));
+}

@@ -1,18 +1,23 @@
 //! The command table: one entry per scenario command with its name, summary, options (name,
 //! type, unit, default, the command line's flag and the wasm/batch key), the seas it runs in
-//! (`command_seas`) and its run function over a scenario, an options object and a
-//! [`Context`] (the file reader, the campaign's shared set-up). The batch dispatcher
+//! (`command_seas`), its run function over a scenario, an options object and a [`Context`]
+//! (the file reader, the campaign's shared set-up), and its estimate: the work budget's price
+//! of the run those options give, read by the same function as the run's (`api::estimate`,
+//! the page's `estimateCost`, prices through it). The batch dispatcher
 //! (`batch::run_command`, and through it the Python package's `run` and `commands()`), the
 //! WebAssembly door's generic `run(command, scenario, options)` and its `commands()` list are
 //! made from it, so a command added here runs through each of them.
 //! The command line's scenario subcommands (`src/bin/heelwave.rs`) are made from it too: an
 //! option's flag, its kind, unit, description and default give the subcommand's argument.
-//! Depends on: `api` (the commands), `requests` (their options), `analysis::gm_wave` (the
-//! pressure's names), `command_seas`, `scenario`, `setup`, `error`, serde_json.
+//! Depends on: `api` (the commands, and `api::price` their prices), `requests` (their
+//! options), `analysis::gm_wave` (the pressure's names), `budget`, `resolve` and `inputs` (an
+//! estimate's inputs), `command_seas`, `scenario`, `setup`, `error`, serde_json.
 
 use crate::analysis::gm_wave::WavePressure;
-use crate::api::{self, HullReader};
+use crate::api::{self, price, HullReader};
+use crate::budget::Estimate;
 use crate::command_seas::{self, CommandSeas};
+use crate::inputs::Inputs;
 use crate::requests::{
     CriteriaOptions, GzRequest, OmegaRange, SimulateOptions, SweepRequest, GZ_LIMITS,
 };
@@ -82,6 +87,9 @@ pub struct Command {
     pub defaults: fn() -> Value,
     /// Run it: the result as the JSON value the command line prints.
     pub run: fn(&Scenario, &Value, &Context) -> Result<Value>,
+    /// What it would cost (the work budget) with the same options as `run`, read and
+    /// checked as `run` reads them, without computing it: [`api::estimate`].
+    pub estimate: fn(&Scenario, &Value, &Context) -> Result<Estimate>,
 }
 
 impl Command {
@@ -253,26 +261,60 @@ impl Default for MathieuOptions {
     }
 }
 
+// Each command reads its options once, in one function its run and its estimate share: the
+// estimate prices the run the options give, with the same refusals (`api::price`).
+
+/// The resolved inputs of a scenario, for an estimate.
+fn inputs(s: &Scenario, c: &Context) -> Result<Inputs> {
+    crate::resolve::resolve(s, c.read)
+}
+
 fn hydrostatics(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
     no_options("hydrostatics", o)?;
     value(api::hydrostatics(s, c.read)?)
 }
 
-fn gz(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn hydrostatics_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    no_options("hydrostatics", o)?;
+    price::hydrostatics(&inputs(s, c)?)
+}
+
+/// `gz`'s heels, checked.
+fn gz_options(o: &Value) -> Result<GzRequest> {
     let r: GzRequest = options_of(GzRequest::default(), o)?;
     r.check(GZ_LIMITS).map_err(opt)?;
+    Ok(r)
+}
+
+fn gz(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let r = gz_options(o)?;
     value(api::gz(s, &r, c.read)?)
 }
 
-fn gz_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn gz_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let r = gz_options(o)?;
+    price::gz(&inputs(s, c)?, &r)
+}
+
+/// `gz-wave`'s heels, checked, and its pressure.
+fn gz_wave_options(o: &Value) -> Result<(GzRequest, WavePressure)> {
     let o: GzWaveOptions = options_of(GzWaveOptions::default(), o)?;
     let r = GzRequest {
         heel_max_deg: o.heel_max_deg,
         heel_step_deg: o.heel_step_deg,
     };
     r.check(api::GZ_WAVE_LIMITS).map_err(opt)?;
-    let p = pressure_of(&o.pressure)?;
+    Ok((r, pressure_of(&o.pressure)?))
+}
+
+fn gz_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let (r, p) = gz_wave_options(o)?;
     value(api::gz_wave_with(s, &r, p, c.read)?)
+}
+
+fn gz_wave_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let (r, _) = gz_wave_options(o)?;
+    price::gz_wave(&inputs(s, c)?, &r)
 }
 
 fn heeling(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
@@ -280,9 +322,19 @@ fn heeling(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
     value(api::heeling_in(s, c.read, c.shared)?)
 }
 
+fn heeling_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    no_options("heeling", o)?;
+    price::heeling(&inputs(s, c)?)
+}
+
 fn criteria(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
     let r: CriteriaOptions = options_of(CriteriaOptions::default(), o)?;
     value(api::criteria(s, r.time_domain, c.read)?)
+}
+
+fn criteria_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let r: CriteriaOptions = options_of(CriteriaOptions::default(), o)?;
+    price::criteria(&inputs(s, c)?, r.time_domain)
 }
 
 fn simulate(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
@@ -290,13 +342,30 @@ fn simulate(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
     value(api::simulate_in(s, c.read, r, c.shared)?)
 }
 
-fn sweep(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn simulate_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let _: SimulateOptions = options_of(SimulateOptions::default(), o)?;
+    price::simulate("simulate", &inputs(s, c)?)
+}
+
+/// `sweep`'s crest positions, checked.
+fn sweep_options(o: &Value) -> Result<(SweepRequest, Vec<f64>)> {
     let r: SweepRequest = options_of(SweepRequest::default(), o)?;
-    r.positions().map_err(opt)?;
+    let positions = r.positions().map_err(opt)?;
+    Ok((r, positions))
+}
+
+fn sweep(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let (r, _) = sweep_options(o)?;
     value(api::sweep_in(s, &r, c.read, &mut |_, _| {}, c.shared)?)
 }
 
-fn gm_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn sweep_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let (r, positions) = sweep_options(o)?;
+    price::sweep(&inputs(s, c)?, positions.len(), r.full)
+}
+
+/// `gm-wave`'s crest positions, checked, and its pressure.
+fn gm_wave_options(o: &Value) -> Result<(SweepRequest, Vec<f64>, WavePressure)> {
     let o: GmWaveOptions = options_of(GmWaveOptions::default(), o)?;
     let r = SweepRequest {
         from: o.from,
@@ -304,26 +373,57 @@ fn gm_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
         step: o.step,
         full: o.full,
     };
-    r.positions().map_err(opt)?;
-    let p = pressure_of(&o.pressure)?;
+    let positions = r.positions().map_err(opt)?;
+    Ok((r, positions, pressure_of(&o.pressure)?))
+}
+
+fn gm_wave(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let (r, _, p) = gm_wave_options(o)?;
     value(api::gm_wave_with(s, &r, p, c.read)?)
 }
 
-fn coefficients(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn gm_wave_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let (_, positions, _) = gm_wave_options(o)?;
+    price::gm_wave(&inputs(s, c)?, positions.len())
+}
+
+/// `coefficients`' frequencies, checked.
+fn coefficients_options(o: &Value) -> Result<(OmegaRange, Vec<f64>)> {
     let r: OmegaRange = options_of(OmegaRange::default(), o)?;
-    r.values().map_err(opt)?;
+    let omegas = r.values().map_err(opt)?;
+    Ok((r, omegas))
+}
+
+fn coefficients(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let (r, _) = coefficients_options(o)?;
     value(api::coefficients(s, &r, c.read)?)
 }
 
-fn rao(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn coefficients_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let (_, omegas) = coefficients_options(o)?;
+    price::coefficients(&inputs(s, c)?, &omegas)
+}
+
+/// `rao`'s frequencies, checked, and its time-domain check.
+fn rao_options(o: &Value) -> Result<(OmegaRange, Vec<f64>, bool)> {
     let o: RaoOptions = options_of(RaoOptions::default(), o)?;
     let r = OmegaRange {
         from: o.from,
         to: o.to,
         step: o.step,
     };
-    r.values().map_err(opt)?;
-    value(api::rao(s, &r, o.time_domain, c.read)?)
+    let omegas = r.values().map_err(opt)?;
+    Ok((r, omegas, o.time_domain))
+}
+
+fn rao(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let (r, _, time_domain) = rao_options(o)?;
+    value(api::rao(s, &r, time_domain, c.read)?)
+}
+
+fn rao_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let (_, omegas, time_domain) = rao_options(o)?;
+    price::rao(&inputs(s, c)?, &omegas, time_domain)
 }
 
 fn spectrum(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
@@ -331,24 +431,59 @@ fn spectrum(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
     value(api::spectrum_in(s, c.read, c.shared)?)
 }
 
-fn mathieu(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn spectrum_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    no_options("spectrum", o)?;
+    price::simulate("spectrum", &inputs(s, c)?)
+}
+
+/// `mathieu`'s pressure.
+fn mathieu_options(o: &Value) -> Result<WavePressure> {
     let o: MathieuOptions = options_of(MathieuOptions::default(), o)?;
-    value(api::mathieu_with(s, pressure_of(&o.pressure)?, c.read)?)
+    pressure_of(&o.pressure)
+}
+
+fn mathieu(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    value(api::mathieu_with(s, mathieu_options(o)?, c.read)?)
+}
+
+fn mathieu_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    mathieu_options(o)?;
+    price::mathieu(&inputs(s, c)?)
 }
 
 // The statistics' options under the WebAssembly functions' names (`onsets`, `seeds`,
 // `record_s`, `thresholds_deg`, `downflooding_deg`, `confidence`, `part`), checked first so an
 // error names `options` and the field, as the command line names its flag.
-fn probability(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn probability_options(o: &Value) -> Result<api::ProbabilityRequest> {
     let r: api::ProbabilityRequest = options_of(api::ProbabilityRequest::default(), o)?;
     r.check().map_err(opt)?;
+    Ok(r)
+}
+
+fn probability(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let r = probability_options(o)?;
     value(api::probability(s, &r, c.read, &mut |_, _| {})?)
 }
 
-fn roll_stats(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+fn probability_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let r = probability_options(o)?;
+    price::probability(&inputs(s, c)?, &r)
+}
+
+fn roll_stats_options(o: &Value) -> Result<api::RollStatsRequest> {
     let r: api::RollStatsRequest = options_of(api::RollStatsRequest::default(), o)?;
     r.check().map_err(opt)?;
+    Ok(r)
+}
+
+fn roll_stats(s: &Scenario, o: &Value, c: &Context) -> Result<Value> {
+    let r = roll_stats_options(o)?;
     value(api::roll_stats(s, &r, c.read, &mut |_, _| {})?)
+}
+
+fn roll_stats_cost(s: &Scenario, o: &Value, c: &Context) -> Result<Estimate> {
+    let r = roll_stats_options(o)?;
+    price::roll_stats(&api::without_moment(&inputs(s, c)?), &r)
 }
 
 const fn option(
@@ -411,6 +546,7 @@ pub const TABLE: &[Command] = &[
         options: &[],
         defaults: none,
         run: hydrostatics,
+        estimate: hydrostatics_cost,
     },
     Command {
         name: "gz",
@@ -418,6 +554,7 @@ pub const TABLE: &[Command] = &[
         options: HEEL_OPTIONS,
         defaults: || json_of(GzRequest::default()),
         run: gz,
+        estimate: gz_cost,
     },
     Command {
         name: "heeling",
@@ -425,6 +562,7 @@ pub const TABLE: &[Command] = &[
         options: &[],
         defaults: none,
         run: heeling,
+        estimate: heeling_cost,
     },
     Command {
         name: "simulate",
@@ -438,6 +576,7 @@ pub const TABLE: &[Command] = &[
         )],
         defaults: || json_of(SimulateOptions::default()),
         run: simulate,
+        estimate: simulate_cost,
     },
     Command {
         name: "sweep",
@@ -459,6 +598,7 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(SweepRequest::default()),
         run: sweep,
+        estimate: sweep_cost,
     },
     Command {
         name: "gm-wave",
@@ -472,6 +612,7 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(GmWaveOptions::default()),
         run: gm_wave,
+        estimate: gm_wave_cost,
     },
     Command {
         name: "gz-wave",
@@ -479,6 +620,7 @@ pub const TABLE: &[Command] = &[
         options: &[HEEL_OPTIONS[0], HEEL_OPTIONS[1], PRESSURE],
         defaults: || json_of(GzWaveOptions::default()),
         run: gz_wave,
+        estimate: gz_wave_cost,
     },
     Command {
         name: "coefficients",
@@ -486,6 +628,7 @@ pub const TABLE: &[Command] = &[
         options: OMEGA_OPTIONS,
         defaults: || json_of(OmegaRange::default()),
         run: coefficients,
+        estimate: coefficients_cost,
     },
     Command {
         name: "rao",
@@ -504,6 +647,7 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(RaoOptions::default()),
         run: rao,
+        estimate: rao_cost,
     },
     Command {
         name: "spectrum",
@@ -511,6 +655,7 @@ pub const TABLE: &[Command] = &[
         options: &[],
         defaults: none,
         run: spectrum,
+        estimate: spectrum_cost,
     },
     Command {
         name: "mathieu",
@@ -524,6 +669,7 @@ pub const TABLE: &[Command] = &[
         )],
         defaults: || json_of(MathieuOptions::default()),
         run: mathieu,
+        estimate: mathieu_cost,
     },
     Command {
         name: "probability",
@@ -539,6 +685,7 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(api::ProbabilityRequest::default()),
         run: probability,
+        estimate: probability_cost,
     },
     Command {
         name: "roll-stats",
@@ -549,6 +696,7 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(api::RollStatsRequest::default()),
         run: roll_stats,
+        estimate: roll_stats_cost,
     },
     Command {
         name: "criteria",
@@ -562,6 +710,7 @@ pub const TABLE: &[Command] = &[
         )],
         defaults: || json_of(CriteriaOptions::default()),
         run: criteria,
+        estimate: criteria_cost,
     },
 ];
 
