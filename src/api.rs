@@ -889,8 +889,8 @@ pub fn estimate(
         return price::sweep(&inputs, r.positions.len(), r.full);
     }
     let context = crate::commands::Context { read, shared: None };
-    match crate::commands::find(command) {
-        Some(c) => (c.estimate)(scenario, options, &context),
+    match crate::commands::price_of(command) {
+        Some(price) => price(scenario, options, &context),
         None => Err(Error::option(
             "command",
             format!("\"{}\"", crate::error::user_text(command)),

@@ -1,9 +1,10 @@
 //! The command table: one entry per scenario command with its name, summary, options (name,
 //! type, unit, default, the command line's flag and the wasm/batch key), the seas it runs in
 //! (`command_seas`), its run function over a scenario, an options object and a [`Context`]
-//! (the file reader, the campaign's shared set-up), and its estimate: the work budget's price
-//! of the run those options give, read by the same function as the run's (`api::estimate`,
-//! the page's `estimateCost`, prices through it). The batch dispatcher
+//! (the file reader, the campaign's shared set-up); and beside it, in the same order, each
+//! command's price ([`PRICES`]): the work budget's estimate of the run its options give, read
+//! by the same function as the run's (`api::estimate`, the page's `estimateCost`, prices
+//! through it; a table of its own so that pricing links no command's run). The batch dispatcher
 //! (`batch::run_command`, and through it the Python package's `run` and `commands()`), the
 //! WebAssembly door's generic `run(command, scenario, options)` and its `commands()` list are
 //! made from it, so a command added here runs through each of them.
@@ -87,10 +88,16 @@ pub struct Command {
     pub defaults: fn() -> Value,
     /// Run it: the result as the JSON value the command line prints.
     pub run: fn(&Scenario, &Value, &Context) -> Result<Value>,
-    /// What it would cost (the work budget) with the same options as `run`, read and
-    /// checked as `run` reads them, without computing it: [`api::estimate`].
-    pub estimate: fn(&Scenario, &Value, &Context) -> Result<Estimate>,
 }
+
+/// What a command would cost (the work budget) with the same options as its `run`, read and
+/// checked as `run` reads them, without computing it ([`api::estimate`]).
+pub type Price = fn(&Scenario, &Value, &Context) -> Result<Estimate>;
+
+// The prices are a table of their own, in the order of [`TABLE`], not a field of
+// [`Command`]: the page's first WebAssembly module prices every command (`estimateCost`) but
+// runs only a few, and a table holding both would link every command's run into it. The test
+// `every_command_has_its_price` holds the two tables to the same names.
 
 impl Command {
     /// The seas it runs in (`command_seas`'s table).
@@ -556,7 +563,6 @@ pub const TABLE: &[Command] = &[
         options: &[],
         defaults: none,
         run: hydrostatics,
-        estimate: hydrostatics_cost,
     },
     Command {
         name: "gz",
@@ -564,7 +570,6 @@ pub const TABLE: &[Command] = &[
         options: HEEL_OPTIONS,
         defaults: || json_of(GzRequest::default()),
         run: gz,
-        estimate: gz_cost,
     },
     Command {
         name: "heeling",
@@ -572,7 +577,6 @@ pub const TABLE: &[Command] = &[
         options: &[],
         defaults: none,
         run: heeling,
-        estimate: heeling_cost,
     },
     Command {
         name: "simulate",
@@ -586,7 +590,6 @@ pub const TABLE: &[Command] = &[
         )],
         defaults: || json_of(SimulateOptions::default()),
         run: simulate,
-        estimate: simulate_cost,
     },
     Command {
         name: "sweep",
@@ -608,7 +611,6 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(SweepRequest::default()),
         run: sweep,
-        estimate: sweep_cost,
     },
     Command {
         name: "gm-wave",
@@ -622,7 +624,6 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(GmWaveOptions::default()),
         run: gm_wave,
-        estimate: gm_wave_cost,
     },
     Command {
         name: "gz-wave",
@@ -630,7 +631,6 @@ pub const TABLE: &[Command] = &[
         options: &[HEEL_OPTIONS[0], HEEL_OPTIONS[1], PRESSURE],
         defaults: || json_of(GzWaveOptions::default()),
         run: gz_wave,
-        estimate: gz_wave_cost,
     },
     Command {
         name: "coefficients",
@@ -638,7 +638,6 @@ pub const TABLE: &[Command] = &[
         options: OMEGA_OPTIONS,
         defaults: || json_of(OmegaRange::default()),
         run: coefficients,
-        estimate: coefficients_cost,
     },
     Command {
         name: "rao",
@@ -657,7 +656,6 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(RaoOptions::default()),
         run: rao,
-        estimate: rao_cost,
     },
     Command {
         name: "spectrum",
@@ -665,7 +663,6 @@ pub const TABLE: &[Command] = &[
         options: &[],
         defaults: none,
         run: spectrum,
-        estimate: spectrum_cost,
     },
     Command {
         name: "mathieu",
@@ -679,7 +676,6 @@ pub const TABLE: &[Command] = &[
         )],
         defaults: || json_of(MathieuOptions::default()),
         run: mathieu,
-        estimate: mathieu_cost,
     },
     Command {
         name: "probability",
@@ -695,7 +691,6 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(api::ProbabilityRequest::default()),
         run: probability,
-        estimate: probability_cost,
     },
     Command {
         name: "roll-stats",
@@ -706,7 +701,6 @@ pub const TABLE: &[Command] = &[
         ],
         defaults: || json_of(api::RollStatsRequest::default()),
         run: roll_stats,
-        estimate: roll_stats_cost,
     },
     Command {
         name: "criteria",
@@ -720,11 +714,34 @@ pub const TABLE: &[Command] = &[
         )],
         defaults: || json_of(CriteriaOptions::default()),
         run: criteria,
-        estimate: criteria_cost,
     },
 ];
 
 /// The number of commands in [`TABLE`].
+/// The price of each command of [`TABLE`], by name, in its order.
+pub const PRICES: &[(&str, Price)] = &[
+    ("hydrostatics", hydrostatics_cost),
+    ("gz", gz_cost),
+    ("heeling", heeling_cost),
+    ("simulate", simulate_cost),
+    ("sweep", sweep_cost),
+    ("gm-wave", gm_wave_cost),
+    ("gz-wave", gz_wave_cost),
+    ("coefficients", coefficients_cost),
+    ("rao", rao_cost),
+    ("spectrum", spectrum_cost),
+    ("mathieu", mathieu_cost),
+    ("probability", probability_cost),
+    ("roll-stats", roll_stats_cost),
+    ("criteria", criteria_cost),
+];
+
+/// The price of the command `name` (`None`: not a command of the table).
+pub fn price_of(name: &str) -> Option<Price> {
+    PRICES.iter().find(|(n, _)| *n == name).map(|&(_, p)| p)
+}
+
+/// How many commands [`TABLE`] holds.
 pub const COUNT: usize = TABLE.len();
 
 /// The names of the commands of [`TABLE`], in its order.
@@ -817,5 +834,14 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn every_command_has_its_price() {
+        let priced: Vec<&str> = PRICES.iter().map(|(n, _)| *n).collect();
+        assert_eq!(
+            priced, NAMES,
+            "PRICES must name the commands of TABLE, in its order"
+        );
     }
 }
