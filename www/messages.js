@@ -64,6 +64,8 @@ const num = (t) => {
 const PLAIN = [
   [/no equilibrium found.*(stable upright|too light|nearly sunk)/, 'loading',
     () => 'The ship finds no upright floating position with this loading: the displacement, KG or LCG is far from what the hull can carry. Check them, or press “Use the hull’s own loading”.'],
+  [/`loading\.(displacement_t|draft_m)` = ([^:]+): (?:gives a displacement of ([^ ]+) t, which )?is too light for (.+) to float on its mesh/, (m) => (m[1] === 'draft_m' ? 'draft' : 'displacement'),
+    (m) => `Too light: ${m[4]} ${m[1] === 'draft_m' ? `at a draft of ${num(m[2])} m displaces only ${num(m[3])} t` : `cannot float at ${num(m[2])} t`}, a film of water under the hull. Enter a larger ${m[1] === 'draft_m' ? 'draft' : 'displacement'}, or clear the box for the hull’s own.`],
   [/`loading\.displacement_t` = ([^:]+): is more than (.+) can float: ([\d.]+) t/, 'displacement',
     (m) => `Too heavy: ${m[2]} floats at most ${num(m[3])} t even fully immersed. Enter a smaller displacement, or clear the box for the hull’s own.`],
   [/`loading\.kg_m` = ([^:]+): is above the deck of (.+) \(highest point ([\d.]+) m/, 'kg',

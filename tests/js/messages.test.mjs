@@ -43,7 +43,8 @@ test('the core\'s errors in the page\'s words: the input, the limit and the fix'
   const W = { omega_rad_s: 0.6283, steepness: 0.02, heading_deg: 180 };
   const said = (f) => { try { f(); } catch (e) { return M.explain(e.message); } return null; };
   const cases = [
-    [() => hw.hydrostatics({ loading: { displacement_t: 100 } }), 'loading', /no upright floating position.*Use the hull’s own loading/],
+    [() => hw.hydrostatics({ loading: { displacement_t: 100 } }), 'displacement', /^Too light: DTMB 5415 cannot float at 100 t.*Enter a larger displacement/],
+    [() => hw.hydrostatics({ loading: { draft_m: 1e-300 } }), 'draft', /^Too light: DTMB 5415 at a draft of .* m displaces only [\d.,]+ t.*Enter a larger draft/],
     [() => hw.hydrostatics({ loading: { displacement_t: 1e6 } }), 'displacement', /^Too heavy: DTMB 5415 floats at most 21,385\.5 t even fully immersed\. Enter a smaller displacement/],
     [() => hw.hydrostatics({ loading: { kg_m: 20 } }), 'kg', /^KG 20 m is above the deck \(16\.145 m above the base\): enter a KG below it/],
     [() => hw.hydrostatics({ loading: { draft_m: 20 } }), 'draft', /^A draft of 20 m is above the deck \(16\.145 m\)/],
