@@ -260,11 +260,12 @@ test('a bad value shows its message next to the field', { timeout: 60000 }, asyn
   await page.click('#run-simulate');
   await page.waitForFunction(() => document.getElementById('status').classList.contains('error'));
   assert.match(await page.textContent('#height-value-msg'), /breaking limit/);
-  // A displacement the hull cannot float upright: said next to the loading, with the fix.
+  // A displacement too light for the hull to float: said next to the displacement typed,
+  // with the fix.
   await page.fill('#height-value', '0.02');
   await page.fill('#displacement', '100');
-  await page.waitForFunction(() => /no upright floating position/.test(document.getElementById('loading-msg').textContent), null, { timeout: 30000 });
-  assert.match(await page.textContent('#loading-msg'), /Use the hull’s own loading/);
+  await page.waitForFunction(() => /^Too light: DTMB 5415 cannot float at 100 t/.test(document.getElementById('displacement-msg').textContent), null, { timeout: 30000 });
+  assert.match(await page.textContent('#displacement-msg'), /Enter a larger displacement, or clear the box/);
   await page.fill('#displacement', '1e9');
   assert.match(await page.textContent('#displacement-msg'), /^must be above 0 and at most 10,000,000 t: change it, or clear the box/);
   await page.fill('#displacement', '');
