@@ -512,3 +512,35 @@ test('the roll damping a run used is shown beside the roll: the hull file\'s, or
   await shot(page, 'r3-damping-phone');
   await done();
 });
+
+test('any heading: a link\'s beam sea opens as a beam sea and runs with its note, another angle can be typed, a sea state refuses an oblique heading by the heading', { timeout: 300000 }, async () => {
+  const beam = { wave: { omega_rad_s: 0.6283, steepness: 0.01, height_m: null, heading_deg: 90 }, duration_s: 40 };
+  const { page, done } = await openPage({ url: `${server.url}#s=${encodeURIComponent(JSON.stringify(beam))}` });
+  await page.waitForFunction(() => document.querySelector('input[name="heading"][value="90"]')?.checked, null, { timeout: 60000 });
+  await waitStatus(page, 'Simulation done', 180000);
+  const notes = await page.textContent('#sim-notes');
+  assert.match(notes, /beam sea from starboard/, notes);
+  assert.match(notes, /sway and yaw restrained/, notes);
+  // The roll of a beam sea is the waves' own: the ship rolls with no heeling moment too.
+  await page.locator('#heading-group').scrollIntoViewIfNeeded();
+  await shot(page, 'r3-heading-desktop');
+  // Another angle, typed: it is the run's heading and the link's.
+  await page.fill('#heading-other', '-60');
+  await page.waitForFunction(() => document.querySelector('input[name="heading"][value="other"]').checked);
+  await page.waitForFunction(() => /heading_deg%22%3A-60|heading_deg":-60/.test(decodeURIComponent(location.hash)) || /"heading_deg":-60/.test(decodeURIComponent(location.hash)), null, { timeout: 30000 });
+  // Out of the core's range: its message by the heading, nothing runs.
+  await page.fill('#heading-other', '400');
+  await page.waitForFunction(() => /must be/.test(document.getElementById('heading-other-msg').textContent), null, { timeout: 30000 });
+  await page.fill('#heading-other', '-60');
+  // A sea state at an oblique heading: the core's refusal lands by the heading.
+  await page.check('input[name="sea"][value="irregular"]');
+  await page.check('input[name="heading"][value="90"]');
+  await page.click('#run-simulate');
+  await page.waitForFunction(() => document.getElementById('heading-msg').textContent.length > 0, null, { timeout: 60000 });
+  const msg = await page.textContent('#heading-msg');
+  assert.doesNotMatch(msg, /`|scenario field/, msg);
+  await page.setViewportSize(PHONE);
+  await page.locator('#heading-group').scrollIntoViewIfNeeded();
+  await shot(page, 'r3-heading-phone');
+  await done();
+});
