@@ -247,6 +247,10 @@ fn draws(path: &str) -> Option<Draw> {
         "hull_spec.density_kg_m3" => Range(1_000.0, 1_030.0),
         "hull_lpp_m" => Range(100.0, 120.0),
         "hull_ap_x_m" => Range(0.0, 5.0),
+        "bilge_keels" => pick(&[Value::Null, json!({"length_m": 30, "breadth_m": 0.4})]),
+        "bilge_keels.length_m" => Range(10.0, 40.0),
+        "bilge_keels.breadth_m" => Range(0.2, 0.6),
+        "bilge_keels.distance_from_roll_axis_m" => Range(5.0, 12.0),
         "criteria.downflooding_angle_deg" => Range(30.0, 60.0),
         "criteria.windage_area_m2" => Range(500.0, 2_000.0),
         "criteria.windage_height_m" => Range(8.0, 15.0),
@@ -333,8 +337,12 @@ proptest! {
                 (grid_field(path).to_string(), values)
             })
             .collect();
-        // Two draws of one field: one axis is enough (a field set twice is the last value).
-        let grid = if grid[0].0 == grid[1].0 { grid[..1].to_vec() } else { grid };
+        // Two draws of one field, or of a field and one inside it (`wave` and
+        // `wave.omega_rad_s`, which the batch refuses as overlapping axes, a line error with
+        // no cases: the unit tests of src/batch.rs check that refusal): one axis is enough.
+        let inside = |a: &str, b: &str| a == b || b.starts_with(&format!("{a}."));
+        let overlap = inside(&grid[0].0, &grid[1].0) || inside(&grid[1].0, &grid[0].0);
+        let grid = if overlap { grid[..1].to_vec() } else { grid };
         let command = if simulate { "simulate" } else { "heeling" };
         check_grid(command, &bases()[base], &grid);
     }
