@@ -127,6 +127,9 @@ test('choosing a sea state in the form: fields from the core, in the link, a pla
   await page.click('#run-simulate');
   await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Simulation done'), null, { timeout: 120000 });
   assert.equal(await page.isVisible('#fig-sea'), true);
+  // The sea chart is the whole module's: drawn once that module has loaded on the page (its
+  // placeholder says "Drawing…" until then; up to 20 s).
+  for (let i = 0; i < 100 && await nonBlankPixels(page, 'chart-sea') <= 2000; i++) await page.waitForTimeout(200);
   assert.ok(await nonBlankPixels(page, 'chart-sea') > 2000, 'the sea chart is drawn');
   const sim = await page.evaluate(async () => (await import('./session.js')).session.sim);
   assert.ok(sim.sea_state, 'the run was in the sea state');
