@@ -6,21 +6,7 @@
 /// periods: |2/T ∫ x e^{iωt} dt| by the trapezoid rule (spectrally accurate for a smooth
 /// periodic signal over whole periods: this is one DFT bin, exactly at the frequency).
 pub fn harmonic_amplitude(t: &[f64], x: &[f64], omega: f64, periods: f64) -> f64 {
-    let span = periods * 2.0 * std::f64::consts::PI / omega;
-    let t_end = *t.last().unwrap_or(&0.0);
-    let t0 = t_end - span;
-    let (mut re, mut im) = (0.0, 0.0);
-    for i in 1..t.len() {
-        if t[i - 1] < t0 {
-            continue;
-        }
-        let dt = t[i] - t[i - 1];
-        let f = |j: usize| (x[j] * (omega * t[j]).cos(), x[j] * (omega * t[j]).sin());
-        let (a, b) = (f(i - 1), f(i));
-        re += 0.5 * (a.0 + b.0) * dt;
-        im += 0.5 * (a.1 + b.1) * dt;
-    }
-    let scale = 2.0 / (t_end - t.iter().copied().find(|&ti| ti >= t0).unwrap_or(t0));
+    let (scale, re, im) = trapezoid_bin(t, x, omega, periods);
     scale * (re * re + im * im).sqrt()
 }
 
@@ -29,6 +15,13 @@ pub fn harmonic_amplitude(t: &[f64], x: &[f64], omega: f64, periods: f64) -> f64
 /// as [`harmonic_amplitude`] (whose value is |c|), returned as [re, im]; its argument is the
 /// phase of the e^{−iωt} convention of the frequency domain (`hydrodynamics::rao`).
 pub fn harmonic_coefficient(t: &[f64], x: &[f64], omega: f64, periods: f64) -> [f64; 2] {
+    let (scale, re, im) = trapezoid_bin(t, x, omega, periods);
+    [scale * re, scale * im]
+}
+
+/// The two functions' shared sum: (2/T, ∫ x cos ωt dt, ∫ x sin ωt dt) over the last
+/// `periods` periods by the trapezoid rule.
+fn trapezoid_bin(t: &[f64], x: &[f64], omega: f64, periods: f64) -> (f64, f64, f64) {
     let span = periods * 2.0 * std::f64::consts::PI / omega;
     let t_end = *t.last().unwrap_or(&0.0);
     let t0 = t_end - span;
@@ -44,7 +37,7 @@ pub fn harmonic_coefficient(t: &[f64], x: &[f64], omega: f64, periods: f64) -> [
         im += 0.5 * (a.1 + b.1) * dt;
     }
     let scale = 2.0 / (t_end - t.iter().copied().find(|&ti| ti >= t0).unwrap_or(t0));
-    [scale * re, scale * im]
+    (scale, re, im)
 }
 
 #[cfg(test)]

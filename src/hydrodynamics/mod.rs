@@ -168,13 +168,15 @@ const DUNAVANT7: [(f64, f64, f64); 3] = [
     ),
 ];
 
-fn fk_triangle(
+/// Split the piece `r` into four by its edges' midpoints while k·size > 0.5 (up to
+/// [`FK_MAX_DEPTH`] levels below `depth`), and call `leaf` on each undivided piece, in the
+/// same order at every call: the subdivision both Froude–Krylov integrands share. Gives the
+/// quadrature points used ([`FK_POINTS_PER_PIECE`] a piece).
+fn fk_pieces(
     r: &[Vector3<f64>; 3],
-    zg: f64,
     k: f64,
-    cos_mu: f64,
     depth: u32,
-    out: &mut [Complex<f64>; 3],
+    leaf: &mut impl FnMut(&[Vector3<f64>; 3]),
 ) -> u64 {
     let size = fk_piece_size(r);
     if k * size > 0.5 && depth < FK_MAX_DEPTH {
@@ -190,41 +192,63 @@ fn fk_triangle(
             [m[2], m[1], r[2]],
             [m[0], m[1], m[2]],
         ] {
-            points += fk_triangle(&t, zg, k, cos_mu, depth + 1, out);
+            points += fk_pieces(&t, k, depth + 1, leaf);
         }
         return points;
     }
-    let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
-    let mut acc = Complex::new(0.0, 0.0);
-    let mut acc_r = [Complex::new(0.0, 0.0); 3];
-    let mut point = |l: [f64; 3], w: f64| {
-        let p = r[0] * l[0] + r[1] * l[1] + r[2] * l[2];
-        let depth_z = p.z + zg;
-        // The phase by the reduced polynomial sin/cos (within 2 ulp of std's): std's
-        // `sin_cos` was the largest part of a sea command's set-up (perf), which evaluates
-        // this integral at every frequency of the diffraction grid.
-        let (sin, cos) = sin_cos_reduced(k * p.x * cos_mu);
-        let mag = w * (-k * depth_z).exp();
-        let v = Complex::new(mag * cos, mag * sin);
-        acc += v;
-        acc_r[0] += v * p.x;
-        acc_r[1] += v * p.y;
-        acc_r[2] += v * p.z;
-    };
+    leaf(r);
+    FK_POINTS_PER_PIECE
+}
+
+/// Dunavant's 7-point rule on the piece `r`: `point(p, w)` at each quadrature point `p` with
+/// its weight `w` (of unit total), in the rule's order.
+#[inline]
+fn dunavant7(r: &[Vector3<f64>; 3], mut point: impl FnMut(Vector3<f64>, f64)) {
+    let mut at = |l: [f64; 3], w: f64| point(r[0] * l[0] + r[1] * l[1] + r[2] * l[2], w);
     for (q, &(a, b, w)) in DUNAVANT7.iter().enumerate() {
         if q == 0 {
-            point([a, a, a], w);
+            at([a, a, a], w);
         } else {
-            point([a, b, b], w);
-            point([b, a, b], w);
-            point([b, b, a], w);
+            at([a, b, b], w);
+            at([b, a, b], w);
+            at([b, b, a], w);
         }
     }
-    // F = −∫ p n dS ; M = −∫ p (r × n) dS, y component: z n_x − x n_z.
-    out[0] -= acc * s.x;
-    out[1] -= acc * s.z;
-    out[2] -= acc_r[2] * s.x - acc_r[0] * s.z;
-    FK_POINTS_PER_PIECE
+}
+
+/// One piece of [`froude_krylov`] (head and following seas): accumulates −∫ p n dS (x, z)
+/// and the pitch moment −∫ p (r × n)_y dS into `out` (per unit ρ g), r from G; subdivided by
+/// [`fk_pieces`].
+fn fk_triangle(
+    r: &[Vector3<f64>; 3],
+    zg: f64,
+    k: f64,
+    cos_mu: f64,
+    depth: u32,
+    out: &mut [Complex<f64>; 3],
+) -> u64 {
+    fk_pieces(r, k, depth, &mut |r| {
+        let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
+        let mut acc = Complex::new(0.0, 0.0);
+        let mut acc_r = [Complex::new(0.0, 0.0); 3];
+        dunavant7(r, |p, w| {
+            let depth_z = p.z + zg;
+            // The phase by the reduced polynomial sin/cos (within 2 ulp of std's): std's
+            // `sin_cos` was the largest part of a sea command's set-up (perf), which evaluates
+            // this integral at every frequency of the diffraction grid.
+            let (sin, cos) = sin_cos_reduced(k * p.x * cos_mu);
+            let mag = w * (-k * depth_z).exp();
+            let v = Complex::new(mag * cos, mag * sin);
+            acc += v;
+            acc_r[0] += v * p.x;
+            acc_r[1] += v * p.y;
+            acc_r[2] += v * p.z;
+        });
+        // F = −∫ p n dS ; M = −∫ p (r × n) dS, y component: z n_x − x n_z.
+        out[0] -= acc * s.x;
+        out[1] -= acc * s.z;
+        out[2] -= acc_r[2] * s.x - acc_r[0] * s.z;
+    })
 }
 
 /// [`froude_krylov`] at any heading, with the roll moment: the incident-wave pressure
@@ -252,8 +276,7 @@ pub fn froude_krylov_oblique(
             &[t[0] - gp, t[1] - gp, t[2] - gp],
             gp.z,
             k,
-            kx,
-            ky,
+            (kx, ky),
             0,
             &mut f,
         );
@@ -266,65 +289,37 @@ pub fn froude_krylov_oblique(
 }
 
 /// One piece of [`froude_krylov_oblique`]: accumulates −∫ p n dS (x, y, z) and −∫ p (r × n) dS
-/// (x, y, z) into `out` (per unit ρ g), r from G.
+/// (x, y, z) into `out` (per unit ρ g), r from G; subdivided by [`fk_pieces`].
 fn fk_triangle_oblique(
     r: &[Vector3<f64>; 3],
     zg: f64,
     k: f64,
-    kx: f64,
-    ky: f64,
+    (kx, ky): (f64, f64),
     depth: u32,
     out: &mut [Complex<f64>; 6],
 ) -> u64 {
-    let size = fk_piece_size(r);
-    if k * size > 0.5 && depth < FK_MAX_DEPTH {
-        let m = [
-            (r[0] + r[1]) * 0.5,
-            (r[1] + r[2]) * 0.5,
-            (r[2] + r[0]) * 0.5,
-        ];
-        let mut points = 0;
-        for t in [
-            [r[0], m[0], m[2]],
-            [m[0], r[1], m[1]],
-            [m[2], m[1], r[2]],
-            [m[0], m[1], m[2]],
-        ] {
-            points += fk_triangle_oblique(&t, zg, k, kx, ky, depth + 1, out);
-        }
-        return points;
-    }
-    let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
-    let mut acc = Complex::new(0.0, 0.0);
-    let mut acc_r = [Complex::new(0.0, 0.0); 3];
-    let mut point = |l: [f64; 3], w: f64| {
-        let p = r[0] * l[0] + r[1] * l[1] + r[2] * l[2];
-        let (sin, cos) = (kx * p.x + ky * p.y).sin_cos();
-        let mag = w * (-k * (p.z + zg)).exp();
-        let v = Complex::new(mag * cos, mag * sin);
-        acc += v;
-        acc_r[0] += v * p.x;
-        acc_r[1] += v * p.y;
-        acc_r[2] += v * p.z;
-    };
-    for (q, &(a, b, w)) in DUNAVANT7.iter().enumerate() {
-        if q == 0 {
-            point([a, a, a], w);
-        } else {
-            point([a, b, b], w);
-            point([b, a, b], w);
-            point([b, b, a], w);
-        }
-    }
-    // F = −∫ p n dS ; M = −∫ p (r × n) dS with r × n = (y n_z − z n_y, z n_x − x n_z,
-    // x n_y − y n_x).
-    out[0] -= acc * s.x;
-    out[1] -= acc * s.y;
-    out[2] -= acc * s.z;
-    out[3] -= acc_r[1] * s.z - acc_r[2] * s.y;
-    out[4] -= acc_r[2] * s.x - acc_r[0] * s.z;
-    out[5] -= acc_r[0] * s.y - acc_r[1] * s.x;
-    FK_POINTS_PER_PIECE
+    fk_pieces(r, k, depth, &mut |r| {
+        let s = (r[1] - r[0]).cross(&(r[2] - r[0])) * 0.5; // area × outward normal
+        let mut acc = Complex::new(0.0, 0.0);
+        let mut acc_r = [Complex::new(0.0, 0.0); 3];
+        dunavant7(r, |p, w| {
+            let (sin, cos) = (kx * p.x + ky * p.y).sin_cos();
+            let mag = w * (-k * (p.z + zg)).exp();
+            let v = Complex::new(mag * cos, mag * sin);
+            acc += v;
+            acc_r[0] += v * p.x;
+            acc_r[1] += v * p.y;
+            acc_r[2] += v * p.z;
+        });
+        // F = −∫ p n dS ; M = −∫ p (r × n) dS with r × n = (y n_z − z n_y, z n_x − x n_z,
+        // x n_y − y n_x).
+        out[0] -= acc * s.x;
+        out[1] -= acc * s.y;
+        out[2] -= acc * s.z;
+        out[3] -= acc_r[1] * s.z - acc_r[2] * s.y;
+        out[4] -= acc_r[2] * s.x - acc_r[0] * s.z;
+        out[5] -= acc_r[0] * s.y - acc_r[1] * s.x;
+    })
 }
 
 /// Deepest subdivision of a Froude–Krylov piece (each level halves its edges).
