@@ -56,6 +56,22 @@ fn measure(command: &str, scenario: &Value, options: &Value) -> (Estimate, Count
     (est, snapshot().since(&before), evaluations)
 }
 
+/// [`within_2x`] for the strip-theory work of `case`: its section solves, Green-function
+/// terms and Froude–Krylov points.
+fn strip_work_within_2x(case: &str, est: &Estimate, counted: &Counts, failures: &mut Vec<String>) {
+    for (what, estimated, got) in [
+        ("section solves", est.strip_solves, counted.section_solves),
+        (
+            "Green-function terms",
+            est.green_function_terms,
+            counted.green_terms,
+        ),
+        ("Froude–Krylov points", est.fk_points, counted.fk_points),
+    ] {
+        within_2x(what, case, estimated, got as f64, failures);
+    }
+}
+
 /// `estimated / counted` within [1/2, 2], or both zero.
 fn within_2x(what: &str, case: &str, estimated: f64, counted: f64, failures: &mut Vec<String>) {
     let ratio = estimated / counted;
@@ -88,27 +104,7 @@ fn every_estimate_is_within_2x_of_the_counted_work() {
         let options = json!({"from": omega, "to": omega, "step": 0.1});
         let case = format!("coefficients {scenario} at {omega} rad/s");
         let (est, counted, _) = measure("coefficients", scenario, &options);
-        within_2x(
-            "section solves",
-            &case,
-            est.strip_solves,
-            counted.section_solves as f64,
-            &mut failures,
-        );
-        within_2x(
-            "Green-function terms",
-            &case,
-            est.green_function_terms,
-            counted.green_terms as f64,
-            &mut failures,
-        );
-        within_2x(
-            "Froude–Krylov points",
-            &case,
-            est.fk_points,
-            counted.fk_points as f64,
-            &mut failures,
-        );
+        strip_work_within_2x(&case, &est, &counted, &mut failures);
     }
     // The statics commands by mesh: panel visits of the pressure integrals.
     for hull in [
@@ -149,27 +145,7 @@ fn every_estimate_is_within_2x_of_the_counted_work() {
             evaluations,
             &mut failures,
         );
-        within_2x(
-            "section solves",
-            &case,
-            est.strip_solves,
-            counted.section_solves as f64,
-            &mut failures,
-        );
-        within_2x(
-            "Green-function terms",
-            &case,
-            est.green_function_terms,
-            counted.green_terms as f64,
-            &mut failures,
-        );
-        within_2x(
-            "Froude–Krylov points",
-            &case,
-            est.fk_points,
-            counted.fk_points as f64,
-            &mut failures,
-        );
+        strip_work_within_2x(&case, &est, &counted, &mut failures);
     }
     assert!(
         failures.is_empty(),
