@@ -8,6 +8,9 @@ use serde_json::Value;
 use std::io::Write;
 use std::process::{Command, Stdio};
 
+mod common;
+use common::compact;
+
 fn heelwave(args: &[&str], stdin: &str) -> (i32, String, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_heelwave"))
         .args(args)
@@ -106,29 +109,6 @@ fn campaign() -> Vec<(String, Vec<String>)> {
             vec![s("probability"), sea.clone(), s("--onsets"), s("0")],
         ),
     ]
-}
-
-/// JSON text without the white space outside its strings: the command line's pretty output
-/// in one line, its numbers untouched (not parsed and printed again).
-fn compact(pretty: &str) -> String {
-    let (mut out, mut in_string, mut escaped) = (String::new(), false, false);
-    for c in pretty.chars() {
-        if in_string {
-            out.push(c);
-            match (escaped, c) {
-                (true, _) => escaped = false,
-                (false, '\\') => escaped = true,
-                (false, '"') => in_string = false,
-                _ => {}
-            }
-        } else if c == '"' {
-            in_string = true;
-            out.push(c);
-        } else if !c.is_whitespace() {
-            out.push(c);
-        }
-    }
-    out
 }
 
 /// Run a case alone through its own command: the result as compact JSON, or the error text.

@@ -14,6 +14,9 @@ use heelwave::scenario::Scenario;
 use serde_json::{json, Value};
 use std::process::Command;
 
+mod common;
+use common::compact;
+
 fn heelwave(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_heelwave"))
         .args(args)
@@ -24,29 +27,6 @@ fn heelwave(args: &[&str]) -> (i32, String, String) {
         String::from_utf8(out.stdout).unwrap(),
         String::from_utf8(out.stderr).unwrap(),
     )
-}
-
-/// Pretty JSON without the whitespace outside strings (the command line's output in the
-/// batch's compact form).
-fn compact(pretty: &str) -> String {
-    let (mut out, mut in_string, mut escaped) = (String::new(), false, false);
-    for c in pretty.chars() {
-        if in_string {
-            out.push(c);
-            match (escaped, c) {
-                (true, _) => escaped = false,
-                (false, '\\') => escaped = true,
-                (false, '"') => in_string = false,
-                _ => {}
-            }
-        } else if c == '"' {
-            in_string = true;
-            out.push(c);
-        } else if !c.is_whitespace() {
-            out.push(c);
-        }
-    }
-    out
 }
 
 /// A scenario written to a file of its own (the command line reads a path).
